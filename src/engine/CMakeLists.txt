@@ -1,0 +1,12 @@
+# gdmr_engine: everything but the front ends. Sub-folders are the architecture:
+#   core/        mesh layout (shared with the GPU), predicates, geometry, input types
+#   io/          readers and writers of file formats (know no algorithm)
+#   triangulate/ the initial (constrained or conforming) Delaunay triangulation, via CGAL
+#   refine/      the driver loop, the backend interface, the host MIS
+#   check/       the mesh checker and quality statistics
+#   backends/    one folder per backend (cpu = the serial reference)
+file(GLOB_RECURSE GDMR_ENGINE_SOURCES CONFIGURE_DEPENDS
+  core/*.cpp io/*.cpp triangulate/*.cpp refine/*.cpp check/*.cpp backends/cpu/*.cpp)
+add_library(gdmr_engine STATIC ${GDMR_ENGINE_SOURCES})
+target_include_directories(gdmr_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gdmr_engine PUBLIC CGAL::CGAL)

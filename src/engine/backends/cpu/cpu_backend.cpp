@@ -1,0 +1,229 @@
+// The serial reference backend: every pass as a plain loop over the host mesh. It is the paper's "serial"
+// counterpart and the oracle the GPU passes are tested against.
+#include <algorithm>
+#include <cmath>
+
+#include "backends/cpu/locate.h"
+#include "backends/cpu/mesh_ops.h"
+#include "core/geometry.h"
+#include "refine/backend.h"
+#include "refine/segment_rules.h"
+
+namespace gdmr {
+namespace {
+
+class CpuBackend final : public Backend {
+ public:
+  std::string name() const override { return "cpu"; }
+
+  void load(Mesh& mesh, const RefineOptions& opt) override {
+    m_ = &mesh;
+    opt_ = opt;
+    flags_ = small_angle_flags(mesh, opt.shell_angle_deg);
+    const double s = std::sin(opt.min_angle_deg * M_PI / 180.0);
+    ratio_bound2_ = opt.quality ? 1.0 / (4.0 * s * s) : INFINITY;
+    dirty_.clear();
+  }
+
+  void classify_segments(CandidateSet& out) override {
+    const Mesh& m = *m_;
+    next_round();
+    for (uint32_t t = 0; t < m.num_triangles(); ++t) {
+      for (uint32_t i = 0; i < 3; ++i) {
+        const uint32_t e = GDMR_EDGE_REF(t, i), tw = m.twin(e);
+        if (m.seg(e) == GDMR_NONE || (tw != GDMR_NONE && tw < e)) continue;  // each subsegment once
+        const Vec2 a = m.points[m.org(e)], b = m.points[m.dst(e)];
+        const bool hit = encroaches(a, b, m.points[m.apex(e)]) || (tw != GDMR_NONE && encroaches(a, b, m.points[m.apex(tw)]));
+        if (hit) add_split(e, out);
+      }
+    }
+  }
+
+  TriangleCensus classify_triangles(CandidateSet& out) override { return scan(&out); }
+  TriangleCensus census() override { return scan(nullptr); }
+
+  void insert(const CandidateSet& set, std::span<const uint32_t> winners) override {
+    Mesh& m = *m_;
+    for (uint32_t w : winners) {
+      const Candidate& c = set.cands[w];
+      const uint32_t p = m.num_vertices();
+      m.points.push_back(c.point);
+      if (c.loc == GDMR_LOC_IN_TRIANGLE) {
+        m.vert_kind.push_back(GDMR_VERT_FREE);
+        split_triangle(m, c.where, p, dirty_);
+      } else {
+        const uint32_t s = m.seg(c.where);
+        m.vert_kind.push_back(s == GDMR_NONE ? GDMR_VERT_FREE : s);
+        split_edge(m, c.where, p, dirty_);
+      }
+    }
+  }
+
+  uint64_t flip() override {
+    uint64_t flips = 0;
+    while (!dirty_.empty()) {
+      const uint32_t e = dirty_.back();
+      dirty_.pop_back();
+      if (!edge_needs_flip(*m_, e)) continue;
+      flip_edge(*m_, e, dirty_);
+      ++flips;
+    }
+    return flips;
+  }
+
+  void fetch(Mesh&) override {}  // refined in place
+  uint32_t num_triangles() const override { return m_->num_triangles(); }
+  uint32_t num_vertices() const override { return m_->num_vertices(); }
+
+ private:
+  void next_round() {
+    const size_t n = m_->num_triangles();
+    if (stamp_.size() < n) stamp_.resize(n + n / 2, 0);
+    if (split_stamp_.size() < 4 * n) split_stamp_.resize(6 * n, 0);
+    if (++round_ == 0) {
+      std::fill(stamp_.begin(), stamp_.end(), 0);
+      std::fill(split_stamp_.begin(), split_stamp_.end(), 0);
+      round_ = 1;
+    }
+  }
+
+  bool splittable(uint32_t e) const {
+    if (opt_.no_boundary_steiner >= 2) return false;
+    return !(opt_.no_boundary_steiner == 1 && m_->twin(e) == GDMR_NONE);
+  }
+
+  // A split candidate for subsegment e (once per classify pass, whichever side asks).
+  void add_split(uint32_t e, CandidateSet& out) {
+    const Mesh& m = *m_;
+    const uint32_t tw = m.twin(e);
+    const uint32_t key = tw != GDMR_NONE && tw < e ? tw : e;
+    if (!splittable(e) || split_stamp_[key] == round_) return;
+    split_stamp_[key] = round_;
+    const uint32_t a = m.org(e), b = m.dst(e), s = m.seg(e);
+    const Vec2 p = split_point(m, flags_, opt_.concentric_shells, a, b, s);
+    if (p == m.points[a] || p == m.points[b]) return;  // below floating-point resolution: cannot split
+    Candidate c;
+    c.point = p;
+    c.kind = GDMR_CAND_SPLIT_SEGMENT;
+    c.loc = GDMR_LOC_ON_EDGE;
+    c.where = e;
+    c.source = e;
+    c.segment = s;
+    c.priority = dist2(m.points[a], m.points[b]);
+    const uint32_t seeds[2] = {GDMR_EDGE_TRI(e), tw == GDMR_NONE ? GDMR_NONE : GDMR_EDGE_TRI(tw)};
+    push_footprint(c, seeds, tw == GDMR_NONE ? 1 : 2, out);
+  }
+
+  void push_footprint(Candidate& c, const uint32_t* seeds, int n, CandidateSet& out) {
+    c.fp_begin = static_cast<uint32_t>(out.footprint.size());
+    ++cavity_round_;
+    if (cavity_stamp_.size() < m_->num_triangles()) cavity_stamp_.resize(m_->num_triangles() * 2, 0);
+    if (cavity_round_ == 0) {
+      std::fill(cavity_stamp_.begin(), cavity_stamp_.end(), 0);
+      cavity_round_ = 1;
+    }
+    enc_.clear();
+    cavity(*m_, c.point, seeds, n, out.footprint, enc_, cavity_stamp_, cavity_round_);
+    c.fp_count = static_cast<uint32_t>(out.footprint.size()) - c.fp_begin;
+    out.cands.push_back(c);
+  }
+
+  double area_bound(uint32_t t) const {
+    double amax = opt_.max_area;
+    const uint32_t r = m_->tri_region[t];
+    if (opt_.regional_areas && r != GDMR_NONE && m_->regions[r].max_area > 0)
+      amax = amax > 0 ? std::min(amax, m_->regions[r].max_area) : m_->regions[r].max_area;
+    return amax;
+  }
+
+  // Classify every triangle; with `out`, also turn each poor one into a candidate.
+  TriangleCensus scan(CandidateSet* out) {
+    const Mesh& m = *m_;
+    TriangleCensus cs;
+    cs.triangles = m.num_triangles();
+    if (out) next_round();
+    double qsum = 0;
+    const uint32_t n = m.num_triangles();
+    for (uint32_t t = 0; t < n; ++t) {
+      const Vec2 a = m.points[m.v(t, 0)], b = m.points[m.v(t, 1)], c = m.points[m.v(t, 2)];
+      const TriangleShape sh = shape(a, b, c);
+      qsum += sh.quality();
+      const double re2 = sh.radius_edge2();
+      const double amax = area_bound(t);
+      const bool bad_angle = re2 > ratio_bound2_;
+      const bool bad_area = amax > 0 && sh.area > amax;
+      if (!bad_angle && !bad_area) continue;
+      if (!bad_area && exempt_small_angle(m, flags_, t)) {
+        ++cs.exempt;
+        continue;
+      }
+      ++cs.poor;
+      cs.worst_ratio = std::max(cs.worst_ratio, std::sqrt(re2));
+      if (!out) continue;
+      Candidate k;
+      k.kind = GDMR_CAND_CIRCUMCENTER;
+      k.point = circumcenter(a, b, c);
+      k.source = t;
+      k.priority = std::max(bad_angle ? re2 / ratio_bound2_ : 0.0, bad_area ? sh.area / amax : 0.0);
+      const Location loc = locate_from(m, t, k.point);
+      uint32_t seeds[2];
+      int ns = 1;
+      switch (loc.kind) {
+        case Location::kBlocked:  // the circumcentre lies beyond a subsegment: split that instead
+          ++cs.rejected;
+          add_split(loc.where, *out);
+          continue;
+        case Location::kLost:
+        case Location::kOnVertex:
+          continue;
+        case Location::kOnEdge:
+          if (m.seg(loc.where) != GDMR_NONE) {
+            ++cs.rejected;
+            add_split(loc.where, *out);
+            continue;
+          }
+          k.loc = GDMR_LOC_ON_EDGE;
+          seeds[0] = GDMR_EDGE_TRI(loc.where);
+          seeds[1] = GDMR_EDGE_TRI(m.twin(loc.where));
+          ns = 2;
+          break;
+        case Location::kInTriangle:
+          k.loc = GDMR_LOC_IN_TRIANGLE;
+          seeds[0] = loc.where;
+          break;
+      }
+      k.where = loc.where;
+      const size_t mark = out->footprint.size();
+      push_footprint(k, seeds, ns, *out);
+      // A circumcentre that encroaches a splittable subsegment is rejected; the subsegment is split instead.
+      uint32_t split = GDMR_NONE;
+      for (uint32_t e : enc_)
+        if (splittable(e)) {
+          split = e;
+          break;
+        }
+      if (split != GDMR_NONE) {
+        out->cands.pop_back();
+        out->footprint.resize(mark);
+        ++cs.rejected;
+        add_split(split, *out);
+      }
+    }
+    cs.mean_quality = n ? qsum / n : 0;
+    return cs;
+  }
+
+  Mesh* m_ = nullptr;
+  RefineOptions opt_;
+  std::vector<uint32_t> flags_;
+  double ratio_bound2_ = INFINITY;
+  std::vector<uint32_t> dirty_;
+  std::vector<uint32_t> stamp_, split_stamp_, cavity_stamp_, enc_;
+  uint32_t round_ = 0, cavity_round_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Backend> make_cpu_backend() { return std::make_unique<CpuBackend>(); }
+
+}  // namespace gdmr

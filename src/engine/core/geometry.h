@@ -1,0 +1,79 @@
+// Floating-point constructions and measures (not topology: decisions use predicates.h).
+#pragma once
+#include <algorithm>
+#include <cmath>
+
+#include "core/pslg.h"
+
+namespace gdmr {
+
+inline Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
+inline Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
+inline Vec2 operator*(Vec2 a, double s) { return {a.x * s, a.y * s}; }
+inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
+inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
+inline double dist2(Vec2 a, Vec2 b) { return dot(a - b, a - b); }
+inline bool operator==(Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; }
+
+// Twice the signed area (positive for counter-clockwise).
+inline double area2(Vec2 a, Vec2 b, Vec2 c) { return cross(b - a, c - a); }
+
+// Circumcentre, computed relative to a for accuracy.
+inline Vec2 circumcenter(Vec2 a, Vec2 b, Vec2 c) {
+  const Vec2 ba = b - a, ca = c - a;
+  const double bl = dot(ba, ba), cl = dot(ca, ca);
+  const double d = 0.5 / cross(ba, ca);
+  return {a.x + (ca.y * bl - ba.y * cl) * d, a.y + (ba.x * cl - ca.x * bl) * d};
+}
+
+// Squared lengths of the three edges: l[i] is edge i (v[i] -> v[i+1]).
+struct TriangleShape {
+  double l2[3];
+  double area;  // positive for CCW
+  double shortest2() const { return std::min({l2[0], l2[1], l2[2]}); }
+  double longest2() const { return std::max({l2[0], l2[1], l2[2]}); }
+  // Circumradius squared: R = abc / (4 A).
+  double circumradius2() const { return l2[0] * l2[1] * l2[2] / (16.0 * area * area); }
+  // Radius-edge ratio squared (R / shortest edge)^2; 1/(2 sin theta_min) for the ratio itself.
+  double radius_edge2() const {
+    const double s = shortest2();
+    return l2[0] * l2[1] * l2[2] / (16.0 * area * area * s);
+  }
+  // Shape quality in [0, 1]: 4 sqrt(3) A / (l0^2 + l1^2 + l2^2); 1 for equilateral, 0 for degenerate.
+  double quality() const { return 6.928203230275509 * area / (l2[0] + l2[1] + l2[2]); }
+  // Smallest angle in degrees, from the law of sines: sin(theta_min) = 2A / (longest-adjacent product) ...
+  double min_angle_deg() const;
+  double max_angle_deg() const;
+};
+
+inline TriangleShape shape(Vec2 a, Vec2 b, Vec2 c) {
+  TriangleShape s;
+  s.l2[0] = dist2(a, b);
+  s.l2[1] = dist2(b, c);
+  s.l2[2] = dist2(c, a);
+  s.area = 0.5 * area2(a, b, c);
+  return s;
+}
+
+// Angle at a vertex opposite edge of squared length o between edges of squared length p, q (law of cosines).
+inline double angle_deg(double o, double p, double q) {
+  double c = (p + q - o) / (2.0 * std::sqrt(p * q));
+  c = std::clamp(c, -1.0, 1.0);
+  return std::acos(c) * 57.29577951308232;
+}
+
+inline double TriangleShape::min_angle_deg() const {
+  // The smallest angle is opposite the shortest edge.
+  int i = 0;
+  for (int k = 1; k < 3; ++k)
+    if (l2[k] < l2[i]) i = k;
+  return angle_deg(l2[i], l2[(i + 1) % 3], l2[(i + 2) % 3]);
+}
+inline double TriangleShape::max_angle_deg() const {
+  int i = 0;
+  for (int k = 1; k < 3; ++k)
+    if (l2[k] > l2[i]) i = k;
+  return angle_deg(l2[i], l2[(i + 1) % 3], l2[(i + 2) % 3]);
+}
+
+}  // namespace gdmr

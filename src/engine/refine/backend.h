@@ -1,0 +1,53 @@
+// The passes a refinement backend implements. The driver (driver.h) owns the loop and calls these in order;
+// a backend never decides what to do next. The serial CPU backend is the reference every other backend is
+// tested against pass by pass.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+
+#include "core/mesh.h"
+#include "refine/candidates.h"
+#include "refine/options.h"
+
+namespace gdmr {
+
+// What classify-triangles saw, for stop tests and progress lines.
+struct TriangleCensus {
+  uint64_t triangles = 0;
+  uint64_t poor = 0;          // poor and not exempt
+  uint64_t exempt = 0;        // skinny next to a small input angle: left alone on purpose
+  uint64_t rejected = 0;      // circumcentres that encroached a subsegment (turned into segment splits)
+  double mean_quality = 0;    // mean of TriangleShape::quality over all triangles
+  double worst_ratio = 0;     // largest radius-edge ratio among non-exempt triangles
+};
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  virtual std::string name() const = 0;
+  // Takes the initial mesh. The CPU backend refines `mesh` in place; a GPU backend uploads it and leaves the
+  // host copy untouched until fetch().
+  virtual void load(Mesh& mesh, const RefineOptions& opt) = 0;
+  // Pass 1: every subsegment whose diametral circle holds the apex of an adjacent triangle becomes a split
+  // candidate (midpoint or concentric-shell point) with its footprint.
+  virtual void classify_segments(CandidateSet& out) = 0;
+  // Pass 2: poor triangles (angle or area) get their circumcentre located; a circumcentre that encroaches a
+  // subsegment (or lies beyond one) is replaced by that subsegment's split. Emits candidates with footprints.
+  virtual TriangleCensus classify_triangles(CandidateSet& out) = 0;
+  // Pass 3: inserts the winners (1-to-3 or edge splits). Winners' footprints are pairwise disjoint.
+  virtual void insert(const CandidateSet& set, std::span<const uint32_t> winners) = 0;
+  // Pass 4: edge flips until no unconstrained edge is locally non-Delaunay. Returns the number of flips.
+  virtual uint64_t flip() = 0;
+  // Quality census without emitting candidates (used once at the start and for the final report).
+  virtual TriangleCensus census() = 0;
+  // Brings the mesh to host memory.
+  virtual void fetch(Mesh& out) = 0;
+  virtual uint32_t num_triangles() const = 0;
+  virtual uint32_t num_vertices() const = 0;
+};
+
+std::unique_ptr<Backend> make_cpu_backend();
+
+}  // namespace gdmr

@@ -1,0 +1,24 @@
+// What the user asked of the refinement (Triangle's switches map onto these; see docs/CLI.md).
+#pragma once
+#include <cstdint>
+
+namespace gdmr {
+
+struct RefineOptions {
+  bool quality = false;           // -q: bound the smallest angle
+  double min_angle_deg = 20.7;    // -q<deg>
+  double max_area = -1;           // -a<area>: global bound (<= 0: none)
+  bool regional_areas = false;    // -a without a number: per-region bounds from the .poly
+  bool concentric_shells = true;  // split at power-of-two distances from small input angles (--no-shells: midpoint)
+  double shell_angle_deg = 60;    // segments meeting below this angle get concentric shells / exemption
+  int no_boundary_steiner = 0;    // -Y: 1 = no Steiner points on boundary segments, 2 (-YY) = on any segment
+  int64_t max_steiner = -1;       // -S<n>: cap on inserted points (< 0: none)
+  int64_t max_iterations = -1;    // --max-iterations (< 0: none)
+  double mean_quality_stop = -1;  // --mean-quality q: stop once the mean quality reaches q (the paper uses 0.8)
+};
+
+// Why refinement stopped.
+enum class StopReason { kConverged, kMeanQuality, kSteinerCap, kIterationCap, kAborted };
+const char* to_string(StopReason r);
+
+}  // namespace gdmr

@@ -1,0 +1,82 @@
+#include "refine/segment_rules.h"
+
+#include <cmath>
+
+#include "core/geometry.h"
+
+namespace gdmr {
+namespace {
+
+// Angle in degrees between two segments leaving the shared vertex v towards p and q.
+double angle_at(Vec2 v, Vec2 p, Vec2 q) {
+  const Vec2 a = p - v, b = q - v;
+  return std::atan2(std::fabs(cross(a, b)), dot(a, b)) * 57.29577951308232;
+}
+
+// Does input segment s have endpoint v flagged small-angle?
+bool small_end(const Mesh& m, const std::vector<uint32_t>& flags, uint32_t s, uint32_t v) {
+  const Segment& g = m.segments[s];
+  return (g.a == v && (flags[s] & GDMR_SEG_SMALL_A)) || (g.b == v && (flags[s] & GDMR_SEG_SMALL_B));
+}
+
+}  // namespace
+
+std::vector<uint32_t> small_angle_flags(const Mesh& m, double threshold_deg) {
+  std::vector<uint32_t> flags(m.segments.size(), 0);
+  // Segments incident to each vertex (CSR), then every pair at a vertex.
+  std::vector<uint32_t> start(m.points.size() + 1, 0), inc;
+  for (const Segment& g : m.segments) {
+    ++start[g.a + 1];
+    ++start[g.b + 1];
+  }
+  for (size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+  inc.resize(start.back());
+  std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+  for (uint32_t s = 0; s < m.segments.size(); ++s) {
+    inc[fill[m.segments[s].a]++] = s;
+    inc[fill[m.segments[s].b]++] = s;
+  }
+  for (uint32_t v = 0; v < m.points.size(); ++v) {
+    for (uint32_t i = start[v]; i < start[v + 1]; ++i) {
+      for (uint32_t j = i + 1; j < start[v + 1]; ++j) {
+        const Segment &s1 = m.segments[inc[i]], &s2 = m.segments[inc[j]];
+        const uint32_t o1 = s1.a == v ? s1.b : s1.a, o2 = s2.a == v ? s2.b : s2.a;
+        if (angle_at(m.points[v], m.points[o1], m.points[o2]) >= threshold_deg) continue;
+        flags[inc[i]] |= s1.a == v ? GDMR_SEG_SMALL_A : GDMR_SEG_SMALL_B;
+        flags[inc[j]] |= s2.a == v ? GDMR_SEG_SMALL_A : GDMR_SEG_SMALL_B;
+      }
+    }
+  }
+  return flags;
+}
+
+Vec2 split_point(const Mesh& m, const std::vector<uint32_t>& flags, bool shells, uint32_t a, uint32_t b, uint32_t s) {
+  const Vec2 pa = m.points[a], pb = m.points[b];
+  if (shells) {
+    const bool sa = m.vert_kind[a] == GDMR_VERT_INPUT && small_end(m, flags, s, a);
+    const bool sb = m.vert_kind[b] == GDMR_VERT_INPUT && small_end(m, flags, s, b);
+    if (sa != sb) {
+      const Vec2 from = sa ? pa : pb, to = sa ? pb : pa;
+      const double len = std::sqrt(dist2(from, to));
+      const double d = std::exp2(std::round(std::log2(0.5 * len)));  // in [0.354, 0.707] x len
+      return from + (to - from) * (d / len);
+    }
+  }
+  return (pa + pb) * 0.5;
+}
+
+bool exempt_small_angle(const Mesh& m, const std::vector<uint32_t>& flags, uint32_t t) {
+  const TriangleShape sh = shape(m.points[m.v(t, 0)], m.points[m.v(t, 1)], m.points[m.v(t, 2)]);
+  int e = 0;
+  for (int k = 1; k < 3; ++k)
+    if (sh.l2[k] < sh.l2[e]) e = k;
+  const uint32_t p = m.v(t, e), q = m.v(t, (e + 1) % 3);
+  const uint32_t s1 = m.vert_kind[p], s2 = m.vert_kind[q];
+  if (s1 >= m.segments.size() || s2 >= m.segments.size() || s1 == s2) return false;
+  const Segment &g1 = m.segments[s1], &g2 = m.segments[s2];
+  for (uint32_t v : {g1.a, g1.b})
+    if ((v == g2.a || v == g2.b) && small_end(m, flags, s1, v) && small_end(m, flags, s2, v)) return true;
+  return false;
+}
+
+}  // namespace gdmr

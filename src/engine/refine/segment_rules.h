@@ -1,0 +1,30 @@
+// Rules about input segments that every backend applies identically: where an encroached subsegment is split
+// (midpoint, or a concentric shell around a small input angle) and which skinny triangles are left alone because a
+// small input angle makes them unavoidable. The GLSL and CUDA passes implement the same formulas
+// (shaders/segment_rules.glsl); the pass tests compare them against these.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/mesh.h"
+
+namespace gdmr {
+
+// Per input segment: bit 0 set when its endpoint a meets another segment at an angle below the threshold, bit 1
+// the same for endpoint b. Those ends get concentric-shell splits and the triangle exemption.
+#define GDMR_SEG_SMALL_A 1u
+#define GDMR_SEG_SMALL_B 2u
+std::vector<uint32_t> small_angle_flags(const Mesh& m, double threshold_deg);
+
+// Split point of subsegment (a, b) lying on input segment s. With shells on, a subsegment with exactly one end at an
+// input vertex flagged small-angle is split at the power of two distance from that vertex nearest to half its length
+// (Ruppert / Shewchuk's concentric shells), so subsegments around a small angle end on common circles and stop
+// encroaching each other; every other subsegment is split at its midpoint.
+Vec2 split_point(const Mesh& m, const std::vector<uint32_t>& flags, bool shells, uint32_t a, uint32_t b, uint32_t s);
+
+// True when the triangle's shortest edge joins two points lying on different segments that meet at a shared input
+// vertex with a small angle: such a triangle cannot be improved (splitting it only makes a smaller copy), so
+// refinement leaves it, as Triangle does.
+bool exempt_small_angle(const Mesh& m, const std::vector<uint32_t>& flags, uint32_t t);
+
+}  // namespace gdmr

@@ -1,0 +1,12 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+# One test binary; each test_*.cpp is one area. Test data paths come in through compile definitions.
+file(GLOB GDMR_TEST_SOURCES CONFIGURE_DEPENDS test_*.cpp)
+add_executable(gdmr_tests ${GDMR_TEST_SOURCES})
+target_link_libraries(gdmr_tests PRIVATE gdmr_engine GTest::gtest GTest::gtest_main)
+target_compile_definitions(gdmr_tests PRIVATE
+  GDMR_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+  GDMR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  GDMR_CLI_PATH="$<TARGET_FILE:gdmr>")
+add_dependencies(gdmr_tests gdmr)
+gtest_discover_tests(gdmr_tests DISCOVERY_TIMEOUT 60)
