@@ -1,8 +1,6 @@
 #include "refine/driver.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 
 namespace gdmr {
 
@@ -86,7 +84,6 @@ bool Refiner::step() {
   it.winners = winners_.size();
 
   auto t2 = Clock::now();
-  if (getenv("DBGSEG") && it.segment_phase) for (uint32_t w : winners_) { auto& c = set_.cands[w]; fprintf(stderr, "it %u split seg %u at (%.6f,%.6f) len2 %.3g\n", it.iteration, c.segment, c.point.x, c.point.y, c.priority); }
   backend_.insert(set_, winners_);
   it.seconds_insert = since(t2);
   auto t3 = Clock::now();
