@@ -1,0 +1,519 @@
+#include "check/checker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <unordered_map>
+
+#include "core/geometry.h"
+#include "core/predicates.h"
+
+namespace gdmr {
+namespace {
+
+std::string fmt_point(Vec2 p) {
+  char buf[80];
+  std::snprintf(buf, sizeof buf, "(%.17g, %.17g)", p.x, p.y);
+  return buf;
+}
+
+std::string fmt_num(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.10g", x);
+  return buf;
+}
+
+// Neumaier-compensated sum: the total area of a million triangles is compared at a relative 1e-9.
+struct CompensatedSum {
+  double sum = 0, c = 0;
+  void add(double x) {
+    const double y = sum + x;
+    c += std::fabs(sum) >= std::fabs(x) ? (sum - y) + x : (x - y) + sum;
+    sum = y;
+  }
+  double value() const { return sum + c; }
+};
+
+class Checker {
+ public:
+  Checker(const Mesh& m, const CheckOptions& opt, CheckReport& r) : m_(m), opt_(opt), r_(r) {}
+
+  void run() {
+    if (!sizes()) return;
+    build_segment_incidence();
+    triangles();
+    edges();
+    vertices();
+    if (opt_.pslg) {
+      pslg_segments_in_table();
+      segments_covered();
+      holes();
+    }
+  }
+
+ private:
+  void error(const std::string& msg) {
+    ++r_.num_errors;
+    if (r_.errors.size() < opt_.max_messages) r_.errors.push_back(msg);
+  }
+
+  std::string tri_name(uint32_t t) const {
+    return "triangle " + std::to_string(t) + " (" + std::to_string(m_.tri_v[3 * t]) + ", " +
+           std::to_string(m_.tri_v[3 * t + 1]) + ", " + std::to_string(m_.tri_v[3 * t + 2]) + ")";
+  }
+  std::string edge_name(uint32_t ref) const {
+    return "edge " + std::to_string(GDMR_EDGE_IDX(ref)) + " of triangle " + std::to_string(GDMR_EDGE_TRI(ref)) +
+           " (" + std::to_string(m_.org(ref)) + " -> " + std::to_string(m_.dst(ref)) + ")";
+  }
+  std::string seg_name(uint32_t s) const {
+    const Segment& g = m_.segments[s];
+    return "segment " + std::to_string(s) + " (" + std::to_string(g.a) + " -> " + std::to_string(g.b) + ")";
+  }
+
+  // Whether p lies on segment s: within 1e-9 of its length of the line through it, and between its endpoints.
+  // The floor of a few ulps of the coordinates is there because a Steiner point computed in doubles cannot be
+  // closer to the exact line than its own rounding, which for a short segment far from the origin exceeds 1e-9
+  // of the length.
+  bool on_segment(Vec2 p, uint32_t s) const {
+    const Vec2 a = m_.points[m_.segments[s].a], b = m_.points[m_.segments[s].b];
+    const Vec2 d = b - a;
+    const double len2 = dot(d, d);
+    if (len2 == 0) return p == a;
+    const double len = std::sqrt(len2);
+    const double mag = std::max({std::fabs(a.x), std::fabs(a.y), std::fabs(b.x), std::fabs(b.y)});
+    const double tol = 1e-9 * len + 8 * kEps * mag;
+    const Vec2 ap = p - a;
+    if (std::fabs(cross(d, ap)) / len > tol) return false;
+    const double along = dot(d, ap) / len;
+    return along >= -tol && along <= len + tol;
+  }
+
+  // Parameter of p along segment s (0 at a, 1 at b).
+  double param(Vec2 p, uint32_t s) const {
+    const Vec2 a = m_.points[m_.segments[s].a], b = m_.points[m_.segments[s].b];
+    const Vec2 d = b - a;
+    return dot(p - a, d) / dot(d, d);
+  }
+
+  bool sizes() {
+    bool fatal = false;
+    if (m_.tri_v.size() % 3 != 0) {
+      error("tri_v has " + std::to_string(m_.tri_v.size()) + " entries, not a multiple of 3");
+      fatal = true;
+    } else if (m_.tri_v.size() / 3 > GDMR_MAX_TRIANGLES) {
+      error("more triangles than an edge reference can address");
+      fatal = true;
+    }
+    if (m_.tri_n.size() != m_.tri_v.size()) {
+      error("tri_n has " + std::to_string(m_.tri_n.size()) + " entries, tri_v " + std::to_string(m_.tri_v.size()));
+      fatal = true;
+    }
+    if (m_.tri_seg.size() != m_.tri_v.size()) {
+      error("tri_seg has " + std::to_string(m_.tri_seg.size()) + " entries, tri_v " +
+            std::to_string(m_.tri_v.size()));
+      fatal = true;
+    }
+    if (m_.vert_kind.size() != m_.points.size()) {
+      error("vert_kind has " + std::to_string(m_.vert_kind.size()) + " entries for " +
+            std::to_string(m_.points.size()) + " points");
+      fatal = true;
+    }
+    if (fatal) return false;
+    if ((!m_.regions.empty() || !m_.tri_region.empty()) && m_.tri_region.size() != m_.tri_v.size() / 3)
+      error("tri_region has " + std::to_string(m_.tri_region.size()) + " entries for " +
+            std::to_string(m_.tri_v.size() / 3) + " triangles");
+    if (m_.num_input_vertices > m_.num_vertices())
+      error("num_input_vertices " + std::to_string(m_.num_input_vertices) + " exceeds the " +
+            std::to_string(m_.num_vertices()) + " points");
+    const uint32_t nv = m_.num_vertices();
+    for (uint32_t s = 0; s < m_.segments.size(); ++s) {
+      const Segment& g = m_.segments[s];
+      if (g.a >= nv || g.b >= nv) {
+        error("segment " + std::to_string(s) + " has an endpoint id >= " + std::to_string(nv));
+        fatal = true;
+      } else if (m_.points[g.a] == m_.points[g.b]) {
+        error(seg_name(s) + " is degenerate (its endpoints coincide)");
+      }
+    }
+    return !fatal;
+  }
+
+  // Segments incident to each vertex as an endpoint (CSR), for the small-angle exemption.
+  void build_segment_incidence() {
+    const uint32_t nv = m_.num_vertices();
+    inc_start_.assign(static_cast<size_t>(nv) + 1, 0);
+    for (const Segment& g : m_.segments) {
+      ++inc_start_[g.a + 1];
+      ++inc_start_[g.b + 1];
+    }
+    for (uint32_t v = 0; v < nv; ++v) inc_start_[v + 1] += inc_start_[v];
+    inc_.resize(inc_start_[nv]);
+    std::vector<uint32_t> fill(inc_start_.begin(), inc_start_.end() - 1);
+    for (uint32_t s = 0; s < m_.segments.size(); ++s) {
+      inc_[fill[m_.segments[s].a]++] = s;
+      inc_[fill[m_.segments[s].b]++] = s;
+    }
+  }
+
+  // The segments vertex v lies on: its own (vert_kind) for a Steiner point, those it ends for an input vertex.
+  void segments_of(uint32_t v, std::vector<uint32_t>& out) const {
+    out.clear();
+    if (m_.vert_kind[v] < m_.segments.size()) out.push_back(m_.vert_kind[v]);
+    for (uint32_t k = inc_start_[v]; k < inc_start_[v + 1]; ++k) out.push_back(inc_[k]);
+  }
+
+  // The angle at p between segments s and r, which share p as an endpoint, in degrees.
+  double angle_between(uint32_t s, uint32_t r, uint32_t p) const {
+    const Segment& gs = m_.segments[s];
+    const Segment& gr = m_.segments[r];
+    const Vec2 o = m_.points[p];
+    const Vec2 u = m_.points[gs.a == p ? gs.b : gs.a] - o;
+    const Vec2 w = m_.points[gr.a == p ? gr.b : gr.a] - o;
+    return std::atan2(std::fabs(cross(u, w)), dot(u, w)) * 57.29577951308232;
+  }
+
+  // Small-input-angle exemption: some shortest edge of t joins a point on segment s to a point on segment r != s
+  // where s and r share an endpoint at which they meet below small_angle_deg. No Ruppert variant can fix such a
+  // triangle, so the refiner leaves it and the checker counts it separately.
+  bool exempt(uint32_t t, const TriangleShape& sh) {
+    const double shortest = sh.shortest2();
+    for (uint32_t i = 0; i < 3; ++i) {
+      if (sh.l2[i] != shortest) continue;
+      segments_of(m_.tri_v[3 * t + i], su_);
+      segments_of(m_.tri_v[3 * t + (i + 1) % 3], sv_);
+      for (uint32_t s : su_)
+        for (uint32_t r : sv_) {
+          if (s == r) continue;
+          const Segment& gs = m_.segments[s];
+          const Segment& gr = m_.segments[r];
+          for (uint32_t p : {gs.a, gs.b})
+            if ((p == gr.a || p == gr.b) && angle_between(s, r, p) < opt_.small_angle_deg) return true;
+        }
+    }
+    return false;
+  }
+
+  void triangles() {
+    const uint32_t nt = m_.num_triangles(), nv = m_.num_vertices();
+    tri_ok_.assign(nt, 0);
+    const double inf = std::numeric_limits<double>::infinity();
+    double min_ang = inf, max_ang = 0, max_re2 = 0, min_area = inf, max_area = 0, quality_sum = 0;
+    CompensatedSum area;
+    uint64_t counted = 0;
+    const bool check_angle = opt_.min_angle_deg > 0;
+    const bool check_area = opt_.max_area > 0 || opt_.regional_areas;
+    for (uint32_t t = 0; t < nt; ++t) {
+      const uint32_t a = m_.tri_v[3 * t], b = m_.tri_v[3 * t + 1], c = m_.tri_v[3 * t + 2];
+      if (a >= nv || b >= nv || c >= nv) {
+        error(tri_name(t) + ": vertex id out of range (" + std::to_string(nv) + " vertices)");
+        continue;
+      }
+      const Vec2 pa = m_.points[a], pb = m_.points[b], pc = m_.points[c];
+      const int o = orient2d(pa, pb, pc);
+      if (o < 0) {
+        error(tri_name(t) + ": clockwise (orient2d < 0)");
+        continue;
+      }
+      if (o == 0) {
+        error(tri_name(t) + ": degenerate (its vertices are collinear" +
+              std::string(a == b || b == c || c == a ? " or repeated" : "") + ")");
+        continue;
+      }
+      tri_ok_[t] = 1;
+      const TriangleShape sh = shape(pa, pb, pc);
+      ++counted;
+      const double lo = sh.min_angle_deg();
+      min_ang = std::min(min_ang, lo);
+      max_ang = std::max(max_ang, sh.max_angle_deg());
+      max_re2 = std::max(max_re2, sh.radius_edge2());
+      quality_sum += sh.quality();
+      area.add(sh.area);
+      min_area = std::min(min_area, sh.area);
+      max_area = std::max(max_area, sh.area);
+
+      if (check_angle && lo < opt_.min_angle_deg - opt_.angle_tol_deg) {
+        if (exempt(t, sh))
+          ++r_.exempt_triangles;
+        else
+          error(tri_name(t) + ": smallest angle " + fmt_num(lo) + " deg is below the bound " +
+                fmt_num(opt_.min_angle_deg));
+      }
+      if (check_area) {
+        double bound = opt_.max_area > 0 ? opt_.max_area : inf;
+        if (opt_.regional_areas && t < m_.tri_region.size()) {
+          const uint32_t reg = m_.tri_region[t];
+          if (reg < m_.regions.size() && m_.regions[reg].max_area > 0)
+            bound = std::min(bound, m_.regions[reg].max_area);
+        }
+        if (sh.area > bound * (1 + opt_.area_tol))
+          error(tri_name(t) + ": area " + fmt_num(sh.area) + " exceeds the bound " + fmt_num(bound));
+      }
+    }
+    if (counted > 0) {
+      r_.min_angle_deg = min_ang;
+      r_.max_angle_deg = max_ang;
+      r_.max_radius_edge = std::sqrt(max_re2);
+      r_.mean_quality = quality_sum / static_cast<double>(counted);
+      r_.area = area.value();
+      r_.min_area = min_area;
+      r_.max_area_found = max_area;
+    }
+    if (opt_.expected_area > 0 &&
+        !(std::fabs(r_.area - opt_.expected_area) <= opt_.rel_area_tol * opt_.expected_area))
+      error("total area " + fmt_num(r_.area) + " differs from the expected " + fmt_num(opt_.expected_area) +
+            " (relative " + fmt_num(std::fabs(r_.area - opt_.expected_area) / opt_.expected_area) + ")");
+  }
+
+  bool ids_ok(uint32_t t) const {
+    const uint32_t nv = m_.num_vertices();
+    return m_.tri_v[3 * t] < nv && m_.tri_v[3 * t + 1] < nv && m_.tri_v[3 * t + 2] < nv;
+  }
+
+  void edges() {
+    const uint32_t nt = m_.num_triangles();
+    const uint32_t nseg = static_cast<uint32_t>(m_.segments.size());
+    for (uint32_t t = 0; t < nt; ++t) {
+      const bool t_ids = ids_ok(t);
+      for (uint32_t i = 0; i < 3; ++i) {
+        const uint32_t e = GDMR_EDGE_REF(t, i);
+        const uint32_t n = m_.tri_n[3 * t + i];
+        const uint32_t s = m_.tri_seg[3 * t + i];
+        // Built only when something is wrong: formatting a name for each of millions of edges would dominate.
+        auto name = [&] { return edge_name(e); };
+        if (s != GDMR_NONE && s >= nseg) {
+          error(name() + ": tri_seg " + std::to_string(s) + " is not a segment id (" + std::to_string(nseg) +
+                " segments)");
+          continue;
+        }
+        if (n == GDMR_NONE) {
+          if (opt_.boundary_must_be_segment && s == GDMR_NONE)
+            error(name() + ": boundary edge (no neighbour) that lies on no segment");
+          if (s != GDMR_NONE && t_ids) segment_edge_on_segment(e, s);
+          continue;
+        }
+        const uint32_t u = GDMR_EDGE_TRI(n), j = GDMR_EDGE_IDX(n);
+        if (j == 3 || u >= nt) {
+          error(name() + ": neighbour reference " + std::to_string(n) + " names no edge (triangle " +
+                std::to_string(u) + " edge " + std::to_string(j) + ")");
+          continue;
+        }
+        if (u == t) {
+          error(name() + ": its neighbour is its own triangle");
+          continue;
+        }
+        const uint32_t back = m_.tri_n[3 * u + j];
+        if (back != e) {
+          error(name() + ": neighbour link not symmetric: it names edge " + std::to_string(j) + " of triangle " +
+                std::to_string(u) + ", whose neighbour is " +
+                (back == GDMR_NONE ? std::string("none")
+                                   : "edge " + std::to_string(GDMR_EDGE_IDX(back)) + " of triangle " +
+                                         std::to_string(GDMR_EDGE_TRI(back))));
+          continue;
+        }
+        if (n < e) continue;  // a symmetric pair is checked once, from its smaller reference
+        if (!t_ids || !ids_ok(u)) continue;
+        if (m_.org(n) != m_.dst(e) || m_.dst(n) != m_.org(e)) {
+          error(name() + ": its twin " + edge_name(n) + " does not join the same two vertices in reverse");
+          continue;
+        }
+        if (m_.tri_seg[3 * u + j] != s) {
+          const uint32_t s2 = m_.tri_seg[3 * u + j];
+          error(name() + ": tri_seg differs across the edge (" +
+                (s == GDMR_NONE ? std::string("none") : std::to_string(s)) + " here, " +
+                (s2 == GDMR_NONE ? std::string("none") : std::to_string(s2)) + " in twin " + edge_name(n) + ")");
+          continue;
+        }
+        if (s != GDMR_NONE) segment_edge_on_segment(e, s);
+        if (opt_.delaunay && (s == GDMR_NONE || opt_.conforming) && tri_ok_[t] && tri_ok_[u]) {
+          const Vec2 a = m_.points[m_.tri_v[3 * t]], b = m_.points[m_.tri_v[3 * t + 1]],
+                     c = m_.points[m_.tri_v[3 * t + 2]];
+          const uint32_t d = m_.apex(n);
+          if (incircle(a, b, c, m_.points[d]) > 0)
+            error(name() + ": not locally Delaunay: vertex " + std::to_string(d) + " of triangle " +
+                  std::to_string(u) + " lies strictly inside the circumcircle of " + tri_name(t) +
+                  (s != GDMR_NONE ? " (edge is on segment " + std::to_string(s) + ")" : ""));
+        }
+      }
+    }
+  }
+
+  void segment_edge_on_segment(uint32_t e, uint32_t s) {
+    for (uint32_t v : {m_.org(e), m_.dst(e)})
+      if (!on_segment(m_.points[v], s))
+        error(edge_name(e) + ": marked as " + seg_name(s) + " but vertex " + std::to_string(v) + " " +
+              fmt_point(m_.points[v]) + " is not on it");
+  }
+
+  void vertices() {
+    const uint32_t nv = m_.num_vertices();
+    const uint32_t nseg = static_cast<uint32_t>(m_.segments.size());
+    for (uint32_t v = 0; v < nv; ++v) {
+      const uint32_t k = m_.vert_kind[v];
+      if (k == GDMR_VERT_INPUT || k == GDMR_VERT_FREE) continue;
+      if (k >= nseg) {
+        error("vertex " + std::to_string(v) + ": vert_kind " + std::to_string(k) + " is not a segment id (" +
+              std::to_string(nseg) + " segments)");
+        continue;
+      }
+      if (!on_segment(m_.points[v], k))
+        error("vertex " + std::to_string(v) + " " + fmt_point(m_.points[v]) + ": vert_kind says " +
+              seg_name(k) + " but it is not on it");
+    }
+  }
+
+  // Every pslg segment must be in the mesh's table (by its endpoint pair, either direction), with the pslg's
+  // vertex at the same id and place.
+  void pslg_segments_in_table() {
+    const Pslg& p = *opt_.pslg;
+    std::unordered_map<uint64_t, uint32_t> table;
+    table.reserve(m_.segments.size() * 2);
+    auto key = [](uint32_t a, uint32_t b) {
+      return (static_cast<uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+    };
+    for (uint32_t s = 0; s < m_.segments.size(); ++s) table.emplace(key(m_.segments[s].a, m_.segments[s].b), s);
+    for (uint32_t k = 0; k < p.segments.size(); ++k) {
+      const Segment& g = p.segments[k];
+      if (g.a == g.b) continue;  // a zero-length input segment constrains nothing
+      bool placed = true;
+      for (uint32_t v : {g.a, g.b})
+        if (v >= p.points.size() || v >= m_.num_vertices() || !(p.points[v] == m_.points[v])) {
+          error("pslg segment " + std::to_string(k) + ": its vertex " + std::to_string(v) +
+                " is not at the same id and place in the mesh");
+          placed = false;
+        }
+      if (placed && !table.count(key(g.a, g.b)))
+        error("pslg segment " + std::to_string(k) + " (" + std::to_string(g.a) + " -> " + std::to_string(g.b) +
+              ") is missing from the mesh's segment table");
+    }
+  }
+
+  // Each table segment s must be exactly one chain of mesh edges from a to b carrying tri_seg == s, its vertices
+  // in strictly increasing order along the segment. (That they lie on the segment is checked per edge.)
+  void segments_covered() {
+    const uint32_t nt = m_.num_triangles();
+    const uint32_t nseg = static_cast<uint32_t>(m_.segments.size());
+    // Gather one directed edge per marked undirected edge, bucketed by segment (counting sort).
+    std::vector<uint32_t> start(static_cast<size_t>(nseg) + 1, 0);
+    auto take = [&](uint32_t t, uint32_t i) {
+      const uint32_t s = m_.tri_seg[3 * t + i];
+      if (s >= nseg || !ids_ok(t)) return false;
+      const uint32_t n = m_.tri_n[3 * t + i];
+      return n == GDMR_NONE || GDMR_EDGE_REF(t, i) < n || GDMR_EDGE_TRI(n) >= nt;
+    };
+    for (uint32_t t = 0; t < nt; ++t)
+      for (uint32_t i = 0; i < 3; ++i)
+        if (take(t, i)) ++start[m_.tri_seg[3 * t + i] + 1];
+    for (uint32_t s = 0; s < nseg; ++s) start[s + 1] += start[s];
+    std::vector<uint32_t> edges(start[nseg]);
+    {
+      std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+      for (uint32_t t = 0; t < nt; ++t)
+        for (uint32_t i = 0; i < 3; ++i)
+          if (take(t, i)) edges[fill[m_.tri_seg[3 * t + i]]++] = GDMR_EDGE_REF(t, i);
+    }
+    struct Piece {
+      double t0;
+      uint32_t from, to;
+    };
+    std::vector<Piece> chain;
+    for (uint32_t s = 0; s < nseg; ++s) {
+      const Segment& g = m_.segments[s];
+      if (m_.points[g.a] == m_.points[g.b]) continue;  // reported as degenerate already
+      if (start[s] == start[s + 1]) {
+        error(seg_name(s) + " is not covered: no mesh edge carries its id");
+        continue;
+      }
+      chain.clear();
+      bool bad = false;
+      for (uint32_t k = start[s]; k < start[s + 1]; ++k) {
+        uint32_t from = m_.org(edges[k]), to = m_.dst(edges[k]);
+        double t0 = param(m_.points[from], s), t1 = param(m_.points[to], s);
+        if (t1 < t0) {
+          std::swap(from, to);
+          std::swap(t0, t1);
+        }
+        if (!(t0 < t1)) {
+          error(seg_name(s) + ": " + edge_name(edges[k]) + " does not advance along the segment");
+          bad = true;
+          break;
+        }
+        chain.push_back({t0, from, to});
+      }
+      if (bad) continue;
+      std::sort(chain.begin(), chain.end(), [](const Piece& x, const Piece& y) { return x.t0 < y.t0; });
+      uint32_t cur = g.a;
+      for (const Piece& p : chain) {
+        if (p.from != cur) {
+          error(seg_name(s) + " is not covered by one chain of marked edges: after vertex " + std::to_string(cur) +
+                " " + fmt_point(m_.points[cur]) + " the next marked edge runs " + std::to_string(p.from) + " -> " +
+                std::to_string(p.to) + " (a gap, an unmarked edge, or an overlap)");
+          bad = true;
+          break;
+        }
+        cur = p.to;
+      }
+      if (!bad && cur != g.b)
+        error(seg_name(s) + " is not covered: its chain of marked edges ends at vertex " + std::to_string(cur) +
+              " " + fmt_point(m_.points[cur]) + ", not at " + std::to_string(g.b));
+    }
+  }
+
+  // No triangle may contain a hole point. Holes sorted by x let each triangle test only those under its bounding
+  // box. A hole point exactly on a segment edge is not "inside" (the segment bounds the hole there).
+  void holes() {
+    const std::vector<Hole>& hs = opt_.pslg->holes;
+    if (hs.empty()) return;
+    std::vector<uint32_t> order(hs.size());
+    for (uint32_t k = 0; k < hs.size(); ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](uint32_t x, uint32_t y) { return hs[x].p.x < hs[y].p.x; });
+    std::vector<double> xs(hs.size());
+    for (size_t k = 0; k < order.size(); ++k) xs[k] = hs[order[k]].p.x;
+    const uint32_t nt = m_.num_triangles();
+    for (uint32_t t = 0; t < nt; ++t) {
+      if (!tri_ok_[t]) continue;
+      const Vec2 p[3] = {m_.points[m_.tri_v[3 * t]], m_.points[m_.tri_v[3 * t + 1]],
+                         m_.points[m_.tri_v[3 * t + 2]]};
+      const double x0 = std::min({p[0].x, p[1].x, p[2].x}), x1 = std::max({p[0].x, p[1].x, p[2].x});
+      const double y0 = std::min({p[0].y, p[1].y, p[2].y}), y1 = std::max({p[0].y, p[1].y, p[2].y});
+      for (size_t k = std::lower_bound(xs.begin(), xs.end(), x0) - xs.begin(); k < xs.size() && xs[k] <= x1; ++k) {
+        const Vec2 h = hs[order[k]].p;
+        if (h.y < y0 || h.y > y1) continue;
+        bool inside = true, on_segment_edge = false;
+        for (uint32_t i = 0; i < 3 && inside; ++i) {
+          const int o = orient2d(p[i], p[(i + 1) % 3], h);
+          if (o < 0) inside = false;
+          if (o == 0 && m_.tri_seg[3 * t + i] != GDMR_NONE) on_segment_edge = true;
+        }
+        if (inside && !on_segment_edge)
+          error(tri_name(t) + " lies in a hole: it contains hole point " + std::to_string(order[k]) + " " +
+                fmt_point(h));
+      }
+    }
+  }
+
+  const Mesh& m_;
+  const CheckOptions& opt_;
+  CheckReport& r_;
+  std::vector<uint8_t> tri_ok_;  // ids valid and strictly counter-clockwise
+  std::vector<uint32_t> inc_start_, inc_;
+  std::vector<uint32_t> su_, sv_;
+};
+
+}  // namespace
+
+std::string CheckReport::summary() const {
+  std::string s;
+  for (const std::string& e : errors) s += e + "\n";
+  if (num_errors > errors.size()) s += "... and " + std::to_string(num_errors - errors.size()) + " more\n";
+  return s;
+}
+
+CheckReport check_mesh(const Mesh& m, const CheckOptions& opt) {
+  CheckReport r;
+  Checker(m, opt, r).run();
+  r.ok = r.num_errors == 0;
+  return r;
+}
+
+}  // namespace gdmr
