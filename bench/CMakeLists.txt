@@ -1,1 +1,14 @@
-# benchmarks added by bench/*.cpp
+# Benchmarks (see docs/BENCHMARKS.md; bench/run_benchmarks.sh builds Release and runs them all).
+#   bench_vs_cgal      gdmr's serial reference vs CGAL's Delaunay_mesher_2 on one input and bound
+#   bench_paper_table  the paper's Tables 1 and 2 (six domains, concentric shells off/on)
+add_library(gdmr_bench_cgal STATIC cgal_mesher.cpp)
+target_link_libraries(gdmr_bench_cgal PUBLIC gdmr_engine CGAL::CGAL)
+target_include_directories(gdmr_bench_cgal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_executable(bench_vs_cgal bench_vs_cgal.cpp)
+target_link_libraries(bench_vs_cgal PRIVATE gdmr_bench_cgal)
+
+add_executable(bench_paper_table bench_paper_table.cpp)
+target_link_libraries(bench_paper_table PRIVATE gdmr_engine)
+target_include_directories(bench_paper_table PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(bench_paper_table PRIVATE GDMR_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

@@ -1,0 +1,176 @@
+#!/usr/bin/python3
+"""Draws docs/img/*.png from bench/results/ (written by bench/run_benchmarks.sh).
+
+Run with Debian's interpreter, which has python3-matplotlib (scripts/install-bench-deps.sh):
+    /usr/bin/python3 bench/plot.py [--results bench/results] [--out docs/img]
+
+Figures:
+    vs_cgal.png          CPU seconds and triangles per CPU second, gdmr serial vs CGAL, per configuration
+    iterations.png       gdmr's per-iteration candidates / winners / phase times for the 1M-triangle q30 run
+    paper_table.png      final triangles and serial time per domain, ours next to the paper's Tables 1 and 2
+    mesh_<domain>_<stop>.png  the refined meshes (shells on), recompressed from bench's uncompressed PNGs
+"""
+import argparse
+import csv
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")  # no display needed
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read_csv(path):
+    if not os.path.exists(path):
+        return []
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def plot_vs_cgal(rows, out):
+    if not rows:
+        return
+    labels = [r["label"].replace(", ", "\n") for r in rows]
+    x = range(len(rows))
+    w = 0.38
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(13, 5.2))
+    g_pre = [float(r["gdmr_read_cpu_s"]) + float(r["gdmr_validate_cpu_s"]) + float(r["gdmr_triangulate_cpu_s"])
+             for r in rows]
+    g_ref = [float(r["gdmr_refine_cpu_s"]) for r in rows]
+    c_ins = [float(r["cgal_insert_cpu_s"]) for r in rows]
+    c_mesh = [float(r["cgal_mesh_cpu_s"]) for r in rows]
+    # Phase times are from the last repeat; the bar height is that run's phases, close to the median.
+    ax1.bar([i - w / 2 for i in x], g_pre, w, color="#9ecae1", label="gdmr read+validate+triangulate")
+    ax1.bar([i - w / 2 for i in x], g_ref, w, bottom=g_pre, color="#3182bd", label="gdmr refine (serial)")
+    ax1.bar([i + w / 2 for i in x], c_ins, w, color="#fdae6b", label="CGAL insert constraints")
+    ax1.bar([i + w / 2 for i in x], c_mesh, w, bottom=c_ins, color="#e6550d", label="CGAL Delaunay_mesher_2")
+    ax1.set_xticks(list(x))
+    ax1.set_xticklabels(labels, fontsize=7)
+    ax1.set_ylabel("CPU seconds (one thread)")
+    ax1.set_title("End-to-end time, Lake Superior")
+    ax1.legend(fontsize=8)
+    g_tps = [float(r["gdmr_tri_per_cpu_s"]) * 1e-6 for r in rows]
+    c_tps = [float(r["cgal_tri_per_cpu_s"]) * 1e-6 for r in rows]
+    ax2.bar([i - w / 2 for i in x], g_tps, w, color="#3182bd", label="gdmr serial")
+    ax2.bar([i + w / 2 for i in x], c_tps, w, color="#e6550d", label="CGAL 5.5")
+    for i, r in enumerate(rows):
+        ax2.text(i - w / 2, g_tps[i], "%.0fk" % (int(r["gdmr_triangles"]) / 1e3), ha="center", va="bottom", fontsize=7)
+        ax2.text(i + w / 2, c_tps[i], "%.0fk" % (int(r["cgal_triangles"]) / 1e3), ha="center", va="bottom", fontsize=7)
+    ax2.set_xticks(list(x))
+    ax2.set_xticklabels(labels, fontsize=7)
+    ax2.set_ylabel("million triangles per CPU second")
+    ax2.set_title("Throughput (bar labels: triangles produced)")
+    ax2.legend(fontsize=8)
+    fig.suptitle(rows[0]["machine"], fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "vs_cgal.png"), dpi=110)
+    plt.close(fig)
+
+
+def plot_iterations(rows, out):
+    if not rows:
+        return
+    it = [int(r["iteration"]) for r in rows]
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(13, 4.6))
+    ax1.semilogy(it, [max(1, int(r["candidates"])) for r in rows], "o-", ms=3, label="candidates")
+    ax1.semilogy(it, [max(1, int(r["winners"])) for r in rows], "s-", ms=3, label="winners (independent set)")
+    ax1.semilogy(it, [int(r["triangles"]) for r in rows], "-", color="grey", label="triangles")
+    seg = [i for i, r in zip(it, rows) if r["segment_phase"] == "1"]
+    if seg:
+        ax1.plot(seg, [1.2] * len(seg), "|", color="black", ms=10, label="segment-split iteration")
+    ax1.set_xlabel("iteration")
+    ax1.set_title("Work per iteration: " + rows[0]["label"])
+    ax1.legend(fontsize=8)
+    bottom = [0.0] * len(rows)
+    for key, colour in (("seconds_classify", "#3182bd"), ("seconds_select", "#756bb1"),
+                        ("seconds_insert", "#31a354"), ("seconds_flip", "#e6550d")):
+        vals = [1e3 * float(r[key]) for r in rows]
+        ax2.bar(it, vals, bottom=bottom, color=colour, label=key.replace("seconds_", ""))
+        bottom = [b + v for b, v in zip(bottom, vals)]
+    ax2.set_xlabel("iteration")
+    ax2.set_ylabel("wall ms (serial backend)")
+    ax2.set_title("Time per iteration and pass")
+    ax2.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "iterations.png"), dpi=110)
+    plt.close(fig)
+
+
+def plot_paper_table(rows, out):
+    if not rows:
+        return
+    domains = []
+    for r in rows:
+        if r["domain"] not in domains:
+            domains.append(r["domain"])
+
+    def pick(stop, shells, key):
+        got = {r["domain"]: r for r in rows if r["stop"] == stop and r["shells"] == shells}
+        return [float(got[d][key]) for d in domains]
+
+    x = range(len(domains))
+    w = 0.2
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(13, 4.8))
+    series = [
+        ("paper, shells off (Table 1)", pick("paper", "0", "paper_final_triangles"), "#bdbdbd"),
+        ("paper, shells on (Table 2)", pick("paper", "1", "paper_final_triangles"), "#636363"),
+        ("gdmr, paper stop, shells off", pick("paper", "0", "final_triangles"), "#9ecae1"),
+        ("gdmr, paper stop, shells on", pick("paper", "1", "final_triangles"), "#3182bd"),
+    ]
+    for k, (name, vals, colour) in enumerate(series):
+        ax1.bar([i + (k - 1.5) * w for i in x], vals, w, color=colour, label=name)
+    ax1.set_yscale("log")
+    ax1.set_xticks(list(x))
+    ax1.set_xticklabels(domains, fontsize=8)
+    ax1.set_ylabel("final triangles")
+    ax1.legend(fontsize=7)
+    ax1.set_title("Final mesh size")
+    series = [
+        ("paper serial, shells off", pick("paper", "0", "paper_serial_ms"), "#bdbdbd"),
+        ("paper serial, shells on", pick("paper", "1", "paper_serial_ms"), "#636363"),
+        ("gdmr serial, shells off", pick("paper", "0", "refine_ms_median"), "#9ecae1"),
+        ("gdmr serial, shells on", pick("paper", "1", "refine_ms_median"), "#3182bd"),
+    ]
+    for k, (name, vals, colour) in enumerate(series):
+        ax2.bar([i + (k - 1.5) * w for i in x], vals, w, color=colour, label=name)
+    ax2.set_yscale("log")
+    ax2.set_xticks(list(x))
+    ax2.set_xticklabels(domains, fontsize=8)
+    ax2.set_ylabel("refinement time, ms (log)")
+    ax2.legend(fontsize=7)
+    ax2.set_title("Serial time (other machine, other shapes: see BENCHMARKS.md)", fontsize=10)
+    fig.suptitle(rows[0]["machine"], fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "paper_table.png"), dpi=110)
+    plt.close(fig)
+
+
+def recompress_meshes(meshes_dir, out):
+    """bench_paper_table writes stored (uncompressed) PNGs; keep deflated copies of the shells-on ones."""
+    if not os.path.isdir(meshes_dir):
+        return
+    from PIL import Image
+
+    for name in sorted(os.listdir(meshes_dir)):
+        if not name.endswith("_shells.png"):
+            continue
+        target = "mesh_" + name[: -len("_shells.png")] + ".png"
+        Image.open(os.path.join(meshes_dir, name)).save(os.path.join(out, target), optimize=True)
+
+
+def main():
+    here = os.path.dirname(os.path.abspath(__file__))
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--results", default=os.path.join(here, "results"))
+    ap.add_argument("--out", default=os.path.join(here, "..", "docs", "img"))
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    plot_vs_cgal(read_csv(os.path.join(a.results, "vs_cgal.csv")), a.out)
+    plot_iterations(read_csv(os.path.join(a.results, "iterations.csv")), a.out)
+    plot_paper_table(read_csv(os.path.join(a.results, "paper_table.csv")), a.out)
+    recompress_meshes(os.path.join(a.results, "meshes"), a.out)
+    print("plots written to", os.path.abspath(a.out))
+
+
+if __name__ == "__main__":
+    main()
