@@ -44,14 +44,57 @@
 #define GDMR_LOC_IN_TRIANGLE 0u  /* strictly inside triangle `where` -> 1-to-3 split */
 #define GDMR_LOC_ON_EDGE 1u      /* on edge `where` (an edge reference) -> 2-to-4 split (2-to-2... 1-to-2 on the boundary) */
 
-/* Triangle classification flags (the classify-triangles pass). */
-#define GDMR_TRI_OK 0u
-#define GDMR_TRI_POOR_ANGLE 1u   /* radius-edge ratio above the bound */
-#define GDMR_TRI_POOR_AREA 2u    /* area above the global or regional bound */
-#define GDMR_TRI_EXEMPT 4u       /* skinny only because of a small input angle: left alone on purpose */
+/* Per-segment small-angle flags (segment_rules.h): the segment's endpoint a / b meets another segment at a small angle. */
+#define GDMR_SEG_SMALL_A 1u
+#define GDMR_SEG_SMALL_B 2u
 
-/* Largest cavity (conflict footprint) a candidate may report; a larger one is truncated and the candidate marked
- * GDMR_FOOTPRINT_OVERFLOW so the selector treats it as conflicting with everything it touches. */
+/* Largest cavity (conflict footprint) a GPU candidate reports; a larger one is truncated. That is safe: the located
+ * triangle(s) always come first, so two winners never split the same triangle, and the flips that follow restore
+ * the Delaunay property whatever the cavities were. */
 #define GDMR_MAX_FOOTPRINT 64u
+
+/* ---- GPU backends: the buffer table ------------------------------------------------------------------------
+ * Every GPU buffer is reached through its device address; a small table buffer holds the addresses at these
+ * indices (uint64 each), so passes need one push-constant address and buffers can grow without rebinding. */
+#define GDMR_BUF_POINTS 0u       /* double2 per vertex */
+#define GDMR_BUF_VERT_KIND 1u    /* uint per vertex */
+#define GDMR_BUF_TRI_V 2u        /* 3 uint per triangle */
+#define GDMR_BUF_TRI_N 3u        /* 3 uint per triangle */
+#define GDMR_BUF_TRI_SEG 4u      /* 3 uint per triangle */
+#define GDMR_BUF_TRI_REGION 5u   /* uint per triangle */
+#define GDMR_BUF_SEGMENTS 6u     /* 3 uint per input segment: a, b, marker */
+#define GDMR_BUF_SEG_FLAGS 7u    /* uint per input segment: GDMR_SEG_SMALL_A | GDMR_SEG_SMALL_B */
+#define GDMR_BUF_REGIONS 8u      /* double2 per region: attribute, max area */
+#define GDMR_BUF_CANDS 9u        /* 56-byte candidate records */
+#define GDMR_BUF_FOOTPRINT 10u   /* uint pool of footprint triangles */
+#define GDMR_BUF_COUNTERS 11u    /* uint counters, see GDMR_CNT_* */
+#define GDMR_BUF_EDGE_CLAIM 12u  /* uint per edge slot (4 per triangle): split de-duplication stamp */
+#define GDMR_BUF_TRI_MARK 13u    /* uint per triangle: epoch in which the triangle was rewritten */
+#define GDMR_BUF_FORWARD 14u     /* uint per edge slot (4 per triangle): where a rewritten triangle's old edge went */
+#define GDMR_BUF_FLIP_CLAIM 15u  /* uint64 per triangle: (epoch << 32) | ~edge key, atomicMax */
+#define GDMR_BUF_WINNERS 16u     /* 4 uint per winner: candidate, new vertex, first new triangle, unused */
+#define GDMR_BUF_WORK_IN 17u     /* uint edge references to test for flipping */
+#define GDMR_BUF_WORK_OUT 18u    /* uint edge references produced by this round */
+#define GDMR_BUF_WORK_FLAG 19u   /* uint per work entry: its canonical key when flippable, else GDMR_NONE */
+#define GDMR_NUM_BUFFERS 20u
+
+/* Counters (uint each, in the COUNTERS buffer). 64-bit sums occupy two slots (low word first). */
+#define GDMR_CNT_CANDS 0u        /* candidates appended */
+#define GDMR_CNT_FOOTPRINT 1u    /* footprint pool words used */
+#define GDMR_CNT_OVERFLOW 2u     /* non-zero: a pool was too small, the pass must be re-run after growing */
+#define GDMR_CNT_POOR 3u
+#define GDMR_CNT_EXEMPT 4u
+#define GDMR_CNT_REJECTED 5u
+#define GDMR_CNT_WORST_RATIO 6u  /* float bits of the worst radius-edge ratio (positive floats order as uints) */
+#define GDMR_CNT_WORK_OUT 7u     /* entries appended to WORK_OUT */
+#define GDMR_CNT_FLIPPABLE 8u    /* flippable entries seen by the mark pass */
+#define GDMR_CNT_FLIPS 9u        /* flips applied */
+#define GDMR_CNT_QSUM_LO 10u     /* sum of quality * 2^24 over all triangles, 64-bit */
+#define GDMR_CNT_QSUM_HI 11u
+#define GDMR_NUM_COUNTERS 16u
+#define GDMR_QUALITY_SCALE 16777216.0 /* 2^24: fixed point for the deterministic quality sum */
+
+/* Bounded per-thread work on the GPU. */
+#define GDMR_WALK_LIMIT 4096u    /* steps of a point-location walk before it gives up (the candidate is skipped) */
 
 #endif /* GDMR_LAYOUT_H */

@@ -13,11 +13,13 @@ const std::vector<uint32_t>& HostMis::select(const CandidateSet& set, uint32_t n
   }
   order_.resize(set.cands.size());
   std::iota(order_.begin(), order_.end(), 0u);
-  // Segment splits before circumcentres (Ruppert's order), then worst first; ties keep candidate order.
-  std::stable_sort(order_.begin(), order_.end(), [&](uint32_t a, uint32_t b) {
+  // Segment splits before circumcentres (Ruppert's order), then worst first, then by source id, so the order
+  // is total and does not depend on the order a (parallel) backend emitted the candidates in.
+  std::sort(order_.begin(), order_.end(), [&](uint32_t a, uint32_t b) {
     const Candidate &x = set.cands[a], &y = set.cands[b];
     if (x.kind != y.kind) return x.kind < y.kind;
-    return x.priority > y.priority;
+    if (x.priority != y.priority) return x.priority > y.priority;
+    return x.source < y.source;
   });
   winners_.clear();
   for (uint32_t c : order_) {

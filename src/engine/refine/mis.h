@@ -1,5 +1,5 @@
 // Host-side maximal independent set (the paper's method): greedy over candidates in a deterministic priority
-// order (segment splits first, then priority descending, then candidate order), taking a candidate when none of its footprint triangles is
+// order (segment splits first, then priority descending, then source id), taking a candidate when none of its footprint triangles is
 // taken yet. The result is maximal: every rejected candidate shares a triangle with a winner.
 #pragma once
 #include <cstdint>

@@ -21,6 +21,12 @@ bool small_end(const Mesh& m, const std::vector<uint32_t>& flags, uint32_t s, ui
 
 }  // namespace
 
+double pow2_nearest(double x) {
+  int e = 0;
+  const double m = std::frexp(x, &e);  // x = m 2^e, m in [0.5, 1): round(log2 x) is e when m >= 2^-1/2
+  return std::ldexp(1.0, m >= 0.70710678118654752 ? e : e - 1);
+}
+
 std::vector<uint32_t> small_angle_flags(const Mesh& m, double threshold_deg) {
   std::vector<uint32_t> flags(m.segments.size(), 0);
   // Segments incident to each vertex (CSR), then every pair at a vertex.
@@ -58,7 +64,7 @@ Vec2 split_point(const Mesh& m, const std::vector<uint32_t>& flags, bool shells,
     if (sa != sb) {
       const Vec2 from = sa ? pa : pb, to = sa ? pb : pa;
       const double len = std::sqrt(dist2(from, to));
-      const double d = std::exp2(std::round(std::log2(0.5 * len)));  // in [0.354, 0.707] x len
+      const double d = pow2_nearest(0.5 * len);  // in [0.354, 0.707] x len
       return from + (to - from) * (d / len);
     }
   }

@@ -11,10 +11,11 @@
 namespace gdmr {
 
 // Per input segment: bit 0 set when its endpoint a meets another segment at an angle below the threshold, bit 1
-// the same for endpoint b. Those ends get concentric-shell splits and the triangle exemption.
-#define GDMR_SEG_SMALL_A 1u
-#define GDMR_SEG_SMALL_B 2u
+// the same for endpoint b (GDMR_SEG_SMALL_A / _B in layout.h). Those ends get concentric-shell splits and the triangle exemption.
 std::vector<uint32_t> small_angle_flags(const Mesh& m, double threshold_deg);
+
+// 2^round(log2 x), computed exactly from the binary exponent (GLSL has no double log2/exp2; both sides use this).
+double pow2_nearest(double x);
 
 // Split point of subsegment (a, b) lying on input segment s. With shells on, a subsegment with exactly one end at an
 // input vertex flagged small-angle is split at the power of two distance from that vertex nearest to half its length

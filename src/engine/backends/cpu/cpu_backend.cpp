@@ -92,13 +92,16 @@ class CpuBackend final : public Backend {
     return !(opt_.no_boundary_steiner == 1 && m_->twin(e) == GDMR_NONE);
   }
 
-  // A split candidate for subsegment e (once per classify pass, whichever side asks).
-  void add_split(uint32_t e, CandidateSet& out) {
+  // A split candidate for subsegment e, once per classify pass whichever side asks. It is built from the
+  // canonical (smaller) edge reference so that every backend emits the identical candidate.
+  void add_split(uint32_t edge, CandidateSet& out) {
     const Mesh& m = *m_;
+    if (!splittable(edge)) return;
+    const uint32_t tw0 = m.twin(edge);
+    const uint32_t e = tw0 != GDMR_NONE && tw0 < edge ? tw0 : edge;
+    if (split_stamp_[e] == round_) return;
+    split_stamp_[e] = round_;
     const uint32_t tw = m.twin(e);
-    const uint32_t key = tw != GDMR_NONE && tw < e ? tw : e;
-    if (!splittable(e) || split_stamp_[key] == round_) return;
-    split_stamp_[key] = round_;
     const uint32_t a = m.org(e), b = m.dst(e), s = m.seg(e);
     const Vec2 p = split_point(m, flags_, opt_.concentric_shells, a, b, s);
     if (p == m.points[a] || p == m.points[b]) return;  // below floating-point resolution: cannot split
@@ -125,6 +128,7 @@ class CpuBackend final : public Backend {
     enc_.clear();
     cavity(*m_, c.point, seeds, n, out.footprint, enc_, cavity_stamp_, cavity_round_);
     c.fp_count = static_cast<uint32_t>(out.footprint.size()) - c.fp_begin;
+    c.new_triangles = c.loc == GDMR_LOC_ON_EDGE && m_->twin(c.where) == GDMR_NONE ? 1 : 2;
     out.cands.push_back(c);
   }
 

@@ -1,0 +1,78 @@
+/* The Bowyer-Watson cavity of a point, grown breadth-first from its seed triangles without crossing subsegments,
+ * bounded at GDMR_MAX_FOOTPRINT triangles (see layout.h for why truncation is safe). Same visiting order as the
+ * host reference (src/engine/backends/cpu/locate.cpp), so footprints agree whenever the cavity fits. */
+
+uint g_fp[GDMR_MAX_FOOTPRINT];
+uint g_fp_count;
+uint g_encroached;  /* first splittable subsegment on the cavity's boundary that p encroaches, or GDMR_NONE */
+
+bool fp_contains(uint t) {
+  for (uint k = 0u; k < g_fp_count; ++k)
+    if (g_fp[k] == t) return true;
+  return false;
+}
+
+void fp_add(uint t) {
+  if (g_fp_count < GDMR_MAX_FOOTPRINT && !fp_contains(t)) g_fp[g_fp_count++] = t;
+}
+
+void grow_cavity(dvec2 p, uint seed0, uint seed1) {
+  g_fp_count = 0u;
+  g_encroached = GDMR_NONE;
+  fp_add(seed0);
+  if (seed1 != GDMR_NONE) fp_add(seed1);
+  for (uint k = 0u; k < g_fp_count; ++k) {
+    uint t = g_fp[k];
+    for (uint i = 0u; i < 3u; ++i) {
+      uint e = GDMR_EDGE_REF(t, i);
+      if (e_seg(e) != GDMR_NONE) {
+        if (g_encroached == GDMR_NONE && splittable(e) && encroaches(P(e_org(e)), P(e_dst(e)), p)) g_encroached = e;
+        continue;
+      }
+      uint tw = e_twin(e);
+      if (tw == GDMR_NONE) continue;
+      uint u = e_tri(tw);
+      if (fp_contains(u)) continue;
+      if (g_fp_count < GDMR_MAX_FOOTPRINT && incircle(P(tv(u, 0u)), P(tv(u, 1u)), P(tv(u, 2u)), p) > 0)
+        g_fp[g_fp_count++] = u;
+    }
+  }
+}
+
+/* Appends a candidate with the current footprint. */
+void emit_candidate(dvec2 p, double priority, uint kind, uint loc, uint where_, uint source, uint segment) {
+  uint idx = atomicAdd(g_counters.v[GDMR_CNT_CANDS], 1u);
+  uint fpb = atomicAdd(g_counters.v[GDMR_CNT_FOOTPRINT], g_fp_count);
+  if (idx >= pc.cand_capacity || fpb + g_fp_count > pc.fp_capacity) {
+    atomicOr(g_counters.v[GDMR_CNT_OVERFLOW], 1u);
+    return;
+  }
+  GpuCandidate c;
+  c.px = p.x;
+  c.py = p.y;
+  c.priority = priority;
+  c.kind = kind;
+  c.loc = loc;
+  c.where = where_;
+  c.source = source;
+  c.segment = segment;
+  c.fp_begin = fpb;
+  c.fp_count = g_fp_count;
+  c.new_triangles = (loc == GDMR_LOC_ON_EDGE && e_twin(where_) == GDMR_NONE) ? 1u : 2u;
+  g_cands.v[idx] = c;
+  for (uint k = 0u; k < g_fp_count; ++k) g_footprint.v[fpb + k] = g_fp[k];
+}
+
+/* A split candidate for subsegment e, at most one per subsegment per pass (whichever thread claims it first;
+ * the candidate is the same whoever emits it, because it is built from the canonical edge reference). */
+void emit_split(uint e) {
+  if (!splittable(e)) return;
+  uint key = e_canon(e);
+  if (atomicExchange(g_edge_claim.v[key], pc.epoch) == pc.epoch) return;
+  uint a = e_org(key), b = e_dst(key), s = e_seg(key);
+  dvec2 p = split_point(a, b, s);
+  if (p == P(a) || p == P(b)) return;  /* below floating-point resolution */
+  uint tw = e_twin(key);
+  grow_cavity(p, e_tri(key), tw == GDMR_NONE ? GDMR_NONE : e_tri(tw));
+  emit_candidate(p, dist2(P(a), P(b)), GDMR_CAND_SPLIT_SEGMENT, GDMR_LOC_ON_EDGE, key, key, s);
+}

@@ -1,0 +1,98 @@
+/* gdmr mesh access for the refinement passes: the buffer table, push constants and typed accessors.
+ * Every pass includes this first. Buffers are reached through device addresses listed in a table
+ * (GDMR_BUF_* in layout.h), so no array is capped by one binding's range and buffers grow without rebinding. */
+#extension GL_EXT_buffer_reference : require
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+#extension GL_EXT_shader_atomic_int64 : require
+
+#include "layout.h"
+
+/* The one push-constant block of every pass (64 bytes); mirrored by struct PassParams in
+ * src/engine/backends/vulkan/vk_passes.h. */
+layout(push_constant) uniform PassParams {
+  uint64_t table;        /* address of the buffer table */
+  double ratio_bound2;   /* squared radius-edge bound (1 / (4 sin^2 theta)); +inf when no angle bound */
+  double max_area;       /* global area bound, <= 0: none */
+  uint n;                /* items in this dispatch */
+  uint epoch;            /* increases with every pass that stamps buffers */
+  uint num_triangles;
+  uint num_vertices;
+  uint num_segments;
+  uint flags;            /* GDMR_PF_* */
+  uint cand_capacity;
+  uint fp_capacity;
+  uint work_capacity;
+  uint base;
+} pc;
+
+#define GDMR_PF_SHELLS 1u       /* concentric shells on */
+#define GDMR_PF_REGIONAL 2u     /* regional area bounds on */
+#define GDMR_PF_NO_BOUNDARY 4u  /* -Y: no Steiner points on boundary segments */
+#define GDMR_PF_NO_SEGMENT 8u   /* -YY: none on any segment */
+
+/* Candidate record, std430, 56 bytes: matches struct Candidate in src/engine/refine/candidates.h. */
+struct GpuCandidate {
+  double px, py;
+  double priority;
+  uint kind, loc, where, source, segment, fp_begin, fp_count, new_triangles;
+};
+
+layout(buffer_reference, std430, buffer_reference_align = 8) buffer TableRef { uint64_t addr[]; };
+layout(buffer_reference, std430, buffer_reference_align = 4) buffer UintRef { uint v[]; };
+layout(buffer_reference, std430, buffer_reference_align = 8) buffer U64Ref { uint64_t v[]; };
+layout(buffer_reference, std430, buffer_reference_align = 16) buffer Dvec2Ref { dvec2 v[]; };
+layout(buffer_reference, std430, buffer_reference_align = 8) buffer CandRef { GpuCandidate v[]; };
+
+Dvec2Ref g_points, g_regions;
+UintRef g_vert_kind, g_tri_v, g_tri_n, g_tri_seg, g_tri_region, g_segments, g_seg_flags, g_footprint, g_counters,
+    g_edge_claim, g_tri_mark, g_forward, g_winners, g_work_in, g_work_out, g_work_flag;
+U64Ref g_flip_claim, g_counters64;
+CandRef g_cands;
+
+void bind_buffers() {
+  TableRef t = TableRef(pc.table);
+  g_points = Dvec2Ref(t.addr[GDMR_BUF_POINTS]);
+  g_vert_kind = UintRef(t.addr[GDMR_BUF_VERT_KIND]);
+  g_tri_v = UintRef(t.addr[GDMR_BUF_TRI_V]);
+  g_tri_n = UintRef(t.addr[GDMR_BUF_TRI_N]);
+  g_tri_seg = UintRef(t.addr[GDMR_BUF_TRI_SEG]);
+  g_tri_region = UintRef(t.addr[GDMR_BUF_TRI_REGION]);
+  g_segments = UintRef(t.addr[GDMR_BUF_SEGMENTS]);
+  g_seg_flags = UintRef(t.addr[GDMR_BUF_SEG_FLAGS]);
+  g_regions = Dvec2Ref(t.addr[GDMR_BUF_REGIONS]);
+  g_cands = CandRef(t.addr[GDMR_BUF_CANDS]);
+  g_footprint = UintRef(t.addr[GDMR_BUF_FOOTPRINT]);
+  g_counters = UintRef(t.addr[GDMR_BUF_COUNTERS]);
+  g_counters64 = U64Ref(t.addr[GDMR_BUF_COUNTERS]);
+  g_edge_claim = UintRef(t.addr[GDMR_BUF_EDGE_CLAIM]);
+  g_tri_mark = UintRef(t.addr[GDMR_BUF_TRI_MARK]);
+  g_forward = UintRef(t.addr[GDMR_BUF_FORWARD]);
+  g_flip_claim = U64Ref(t.addr[GDMR_BUF_FLIP_CLAIM]);
+  g_winners = UintRef(t.addr[GDMR_BUF_WINNERS]);
+  g_work_in = UintRef(t.addr[GDMR_BUF_WORK_IN]);
+  g_work_out = UintRef(t.addr[GDMR_BUF_WORK_OUT]);
+  g_work_flag = UintRef(t.addr[GDMR_BUF_WORK_FLAG]);
+}
+
+dvec2 P(uint v) { return g_points.v[v]; }
+uint tv(uint t, uint i) { return g_tri_v.v[3u * t + i]; }
+uint e_tri(uint e) { return GDMR_EDGE_TRI(e); }
+uint e_idx(uint e) { return GDMR_EDGE_IDX(e); }
+uint e_slot(uint e) { return 3u * GDMR_EDGE_TRI(e) + GDMR_EDGE_IDX(e); }
+uint e_org(uint e) { return g_tri_v.v[3u * e_tri(e) + e_idx(e)]; }
+uint e_dst(uint e) { return g_tri_v.v[3u * e_tri(e) + (e_idx(e) + 1u) % 3u]; }
+uint e_apex(uint e) { return g_tri_v.v[3u * e_tri(e) + (e_idx(e) + 2u) % 3u]; }
+uint e_twin(uint e) { return g_tri_n.v[e_slot(e)]; }
+uint e_seg(uint e) { return g_tri_seg.v[e_slot(e)]; }
+/* The representative of an edge: the smaller of its two references. */
+uint e_canon(uint e) {
+  uint tw = e_twin(e);
+  return (tw != GDMR_NONE && tw < e) ? tw : e;
+}
+
+/* Work-list append (the flip passes' edge lists). */
+void work_push(uint e) {
+  uint k = atomicAdd(g_counters.v[GDMR_CNT_WORK_OUT], 1u);
+  if (k < pc.work_capacity) g_work_out.v[k] = e;
+  else atomicOr(g_counters.v[GDMR_CNT_OVERFLOW], 4u);
+}

@@ -1,0 +1,50 @@
+/* Split points and the small-angle exemption: the same rules as src/engine/refine/segment_rules.cpp. */
+
+bool small_end(uint s, uint v) {
+  uint f = g_seg_flags.v[s];
+  return (g_segments.v[3u * s] == v && (f & GDMR_SEG_SMALL_A) != 0u) ||
+         (g_segments.v[3u * s + 1u] == v && (f & GDMR_SEG_SMALL_B) != 0u);
+}
+
+/* 2^round(log2 x) without transcendentals (GLSL has none for doubles): x = m 2^e with m in [0.5, 1). */
+double pow2_nearest(double x) {
+  int e;
+  double m = frexp(x, e);
+  return ldexp(1.0LF, m >= 0.70710678118654752LF ? e : e - 1);
+}
+
+dvec2 split_point(uint a, uint b, uint s) {
+  dvec2 pa = P(a), pb = P(b);
+  if ((pc.flags & GDMR_PF_SHELLS) != 0u) {
+    bool sa = g_vert_kind.v[a] == GDMR_VERT_INPUT && small_end(s, a);
+    bool sb = g_vert_kind.v[b] == GDMR_VERT_INPUT && small_end(s, b);
+    if (sa != sb) {
+      dvec2 from = sa ? pa : pb, to = sa ? pb : pa;
+      double len = sqrt(dist2(from, to));
+      double d = pow2_nearest(0.5LF * len);
+      return from + (to - from) * (d / len);
+    }
+  }
+  return (pa + pb) * 0.5LF;
+}
+
+bool exempt_small_angle(uint t, Shape sh) {
+  uint e = 0u;
+  double best = sh.l0;
+  if (sh.l1 < best) { e = 1u; best = sh.l1; }
+  if (sh.l2 < best) { e = 2u; }
+  uint p = tv(t, e), q = tv(t, (e + 1u) % 3u);
+  uint s1 = g_vert_kind.v[p], s2 = g_vert_kind.v[q];
+  if (s1 >= pc.num_segments || s2 >= pc.num_segments || s1 == s2) return false;
+  uint a1 = g_segments.v[3u * s1], b1 = g_segments.v[3u * s1 + 1u];
+  uint a2 = g_segments.v[3u * s2], b2 = g_segments.v[3u * s2 + 1u];
+  if ((a1 == a2 || a1 == b2) && small_end(s1, a1) && small_end(s2, a1)) return true;
+  if ((b1 == a2 || b1 == b2) && small_end(s1, b1) && small_end(s2, b1)) return true;
+  return false;
+}
+
+/* May subsegment edge e be split (the -Y / -YY switches)? */
+bool splittable(uint e) {
+  if ((pc.flags & GDMR_PF_NO_SEGMENT) != 0u) return false;
+  return !((pc.flags & GDMR_PF_NO_BOUNDARY) != 0u && e_twin(e) == GDMR_NONE);
+}

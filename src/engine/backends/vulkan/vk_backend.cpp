@@ -1,0 +1,367 @@
+#include "backends/vulkan/vk_backend.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+
+#include "backends/vulkan/vk_buffer.h"
+#include "backends/vulkan/vk_check.h"
+#include "backends/vulkan/vk_context.h"
+#include "gdmr_shaders.h"
+#include "refine/segment_rules.h"
+
+namespace gdmr {
+namespace {
+
+// The push-constant block of every pass: mirrors `PassParams` in shaders/mesh.glsl.
+struct PassParams {
+  uint64_t table = 0;
+  double ratio_bound2 = INFINITY;
+  double max_area = -1;
+  uint32_t n = 0, epoch = 0, num_triangles = 0, num_vertices = 0, num_segments = 0, flags = 0;
+  uint32_t cand_capacity = 0, fp_capacity = 0, work_capacity = 0, base = 0;
+};
+static_assert(sizeof(PassParams) == 64, "PassParams must match shaders/mesh.glsl");
+
+constexpr uint32_t kPfShells = 1, kPfRegional = 2, kPfNoBoundary = 4, kPfNoSegment = 8;  // GDMR_PF_* in mesh.glsl
+
+// Bytes per element of each table buffer, and what the element counts follow.
+enum class Per { kVertex, kTriangle, kSegment, kRegion, kCandidate, kFixed };
+struct BufferSpec {
+  const char* name;
+  VkDeviceSize bytes;
+  Per per;
+};
+constexpr BufferSpec kSpecs[GDMR_NUM_BUFFERS] = {
+    {"points", 16, Per::kVertex},        {"vert_kind", 4, Per::kVertex},      {"tri_v", 12, Per::kTriangle},
+    {"tri_n", 12, Per::kTriangle},       {"tri_seg", 12, Per::kTriangle},     {"tri_region", 4, Per::kTriangle},
+    {"segments", 12, Per::kSegment},     {"seg_flags", 4, Per::kSegment},     {"regions", 16, Per::kRegion},
+    {"candidates", 56, Per::kCandidate}, {"footprint", 4, Per::kFixed},       {"counters", 4, Per::kFixed},
+    {"edge_claim", 16, Per::kTriangle},  {"tri_mark", 4, Per::kTriangle},     {"forward", 16, Per::kTriangle},
+    {"flip_claim", 8, Per::kTriangle},   {"winners", 16, Per::kFixed},        {"work_in", 4, Per::kFixed},
+    {"work_out", 4, Per::kFixed},        {"work_flag", 4, Per::kFixed},
+};
+
+struct Counters {
+  uint32_t v[GDMR_NUM_COUNTERS];
+  uint64_t qsum() const { return uint64_t(v[GDMR_CNT_QSUM_LO]) | (uint64_t(v[GDMR_CNT_QSUM_HI]) << 32); }
+};
+
+class VulkanBackend final : public VulkanBackendApi {
+ public:
+  explicit VulkanBackend(const VulkanBackendOptions& opt) : opt_(opt) {
+    if (opt.context) {
+      ctx_ = opt.context;
+    } else {
+      VkContextOptions co;
+      co.device_index = opt.device_index;
+      owned_ctx_ = VkContext::create(co);
+      ctx_ = owned_ctx_.get();
+    }
+    auto make = [&](const char* name) { return std::make_unique<ComputePipeline>(*ctx_, shader_spirv(name), sizeof(PassParams), name); };
+    classify_segments_ = make("classify_segments");
+    classify_triangles_ = make("classify_triangles");
+    census_ = make("census");
+    insert_ = make("insert");
+    insert_link_ = make("insert_link");
+    flip_mark_ = make("flip_mark");
+    flip_apply_ = make("flip_apply");
+    flip_link_ = make("flip_link");
+    if (opt.profile) profiler_ = std::make_unique<Profiler>(*ctx_, 4096);
+  }
+
+  std::string name() const override { return "vulkan (" + ctx_->device_name() + ")"; }
+  const VkContext& context() const override { return *ctx_; }
+
+  void load(Mesh& mesh, const RefineOptions& opt) override {
+    host_ = &mesh;
+    opt_refine_ = opt;
+    nv_ = mesh.num_vertices();
+    nt_ = mesh.num_triangles();
+    ns_ = static_cast<uint32_t>(mesh.segments.size());
+    const uint32_t nr = static_cast<uint32_t>(mesh.regions.size());
+    const VkDeviceSize vcap = std::max<VkDeviceSize>(nv_ * 2, 1024), tcap = std::max<VkDeviceSize>(nt_ * 2, 1024);
+    for (uint32_t b = 0; b < GDMR_NUM_BUFFERS; ++b) {
+      VkDeviceSize count = 1024;
+      switch (kSpecs[b].per) {
+        case Per::kVertex: count = vcap; break;
+        case Per::kTriangle: count = tcap; break;
+        case Per::kSegment: count = std::max<VkDeviceSize>(ns_, 1); break;
+        case Per::kRegion: count = std::max<VkDeviceSize>(nr, 1); break;
+        case Per::kCandidate: count = tcap; break;
+        case Per::kFixed:
+          count = b == GDMR_BUF_COUNTERS ? GDMR_NUM_COUNTERS : b == GDMR_BUF_FOOTPRINT ? tcap * 8 : b == GDMR_BUF_WINNERS ? tcap / 2 : tcap * 2;
+          break;
+      }
+      buf_[b] = VkBufferBox(*ctx_, kSpecs[b].bytes * count, kSpecs[b].name);
+    }
+    buf_[GDMR_BUF_POINTS].upload(mesh.points);
+    buf_[GDMR_BUF_VERT_KIND].upload(mesh.vert_kind);
+    buf_[GDMR_BUF_TRI_V].upload(mesh.tri_v);
+    buf_[GDMR_BUF_TRI_N].upload(mesh.tri_n);
+    buf_[GDMR_BUF_TRI_SEG].upload(mesh.tri_seg);
+    buf_[GDMR_BUF_TRI_REGION].upload(mesh.tri_region);
+    if (ns_) {
+      buf_[GDMR_BUF_SEGMENTS].upload(mesh.segments);
+      buf_[GDMR_BUF_SEG_FLAGS].upload(small_angle_flags(mesh, opt.shell_angle_deg));
+    }
+    if (nr) {
+      std::vector<Vec2> regions(nr);  // (attribute, max area) per region
+      for (uint32_t r = 0; r < nr; ++r) regions[r] = {mesh.regions[r].attribute, mesh.regions[r].max_area};
+      buf_[GDMR_BUF_REGIONS].upload(regions);
+    }
+    for (uint32_t b : {GDMR_BUF_EDGE_CLAIM, GDMR_BUF_TRI_MARK, GDMR_BUF_FLIP_CLAIM}) buf_[b].fill(0);
+    table_ = VkBufferBox(*ctx_, 8 * GDMR_NUM_BUFFERS, "buffer table");
+    table_dirty_ = true;
+    work_count_ = 0;
+    epoch_ = 0;
+    params_ = PassParams{};
+    if (opt.quality) {
+      const double s = std::sin(opt.min_angle_deg * M_PI / 180.0);
+      params_.ratio_bound2 = 1.0 / (4.0 * s * s);
+    }
+    params_.max_area = opt.max_area;
+    params_.num_segments = ns_;
+    params_.flags = (opt.concentric_shells ? kPfShells : 0) | (opt.regional_areas ? kPfRegional : 0) |
+                    (opt.no_boundary_steiner == 1 ? kPfNoBoundary : 0) | (opt.no_boundary_steiner >= 2 ? kPfNoSegment : 0);
+  }
+
+  void classify_segments(CandidateSet& out) override { run_classify(classify_segments_.get(), "classify_segments", &out); }
+  TriangleCensus classify_triangles(CandidateSet& out) override {
+    return census_of(run_classify(classify_triangles_.get(), "classify_triangles", &out, true));
+  }
+  TriangleCensus census() override { return census_of(run_classify(nullptr, "", nullptr, true)); }
+
+  void insert(const CandidateSet& set, std::span<const uint32_t> winners) override {
+    if (winners.empty()) return;
+    // Slots in the serial reference's order: vertex nv + k, triangles appended winner by winner.
+    std::vector<uint32_t> rec(4 * winners.size());
+    uint32_t nt = nt_;
+    for (size_t k = 0; k < winners.size(); ++k) {
+      rec[4 * k] = winners[k];
+      rec[4 * k + 1] = nv_ + static_cast<uint32_t>(k);
+      rec[4 * k + 2] = nt;
+      rec[4 * k + 3] = 0;
+      nt += set.cands[winners[k]].new_triangles;
+    }
+    const uint32_t w = static_cast<uint32_t>(winners.size());
+    reserve(nv_ + w, nt);
+    ensure(GDMR_BUF_WINNERS, rec.size() * 4);
+    ensure(GDMR_BUF_WORK_OUT, VkDeviceSize(6) * w * 4);
+    buf_[GDMR_BUF_WINNERS].upload(rec);
+    sync_table();
+    PassParams p = params(w);
+    p.epoch = ++epoch_;
+    p.work_capacity = static_cast<uint32_t>(buf_[GDMR_BUF_WORK_OUT].size() / 4);
+    record([&](VkCommandBuffer cmd) {
+      clear_counters(cmd);
+      dispatch(cmd, *insert_, "insert", p);
+      dispatch(cmd, *insert_link_, "insert_link", p);
+    });
+    nv_ += w;
+    nt_ = nt;
+    const Counters c = read_counters();
+    check_overflow(c, "insert");
+    swap_work(c.v[GDMR_CNT_WORK_OUT]);
+  }
+
+  uint64_t flip() override {
+    uint64_t flips = 0;
+    while (work_count_ > 0) {
+      ensure(GDMR_BUF_WORK_OUT, VkDeviceSize(4) * work_count_ * 4);
+      ensure(GDMR_BUF_WORK_FLAG, VkDeviceSize(work_count_) * 4);
+      sync_table();
+      PassParams p = params(work_count_);
+      p.epoch = ++epoch_;
+      p.work_capacity = static_cast<uint32_t>(buf_[GDMR_BUF_WORK_OUT].size() / 4);
+      record([&](VkCommandBuffer cmd) {
+        clear_counters(cmd);
+        dispatch(cmd, *flip_mark_, "flip_mark", p);
+        dispatch(cmd, *flip_apply_, "flip_apply", p);
+        dispatch(cmd, *flip_link_, "flip_link", p);
+      });
+      const Counters c = read_counters();
+      check_overflow(c, "flip");
+      flips += c.v[GDMR_CNT_FLIPS];
+      if (c.v[GDMR_CNT_FLIPPABLE] == 0) {
+        work_count_ = 0;
+        break;
+      }
+      swap_work(c.v[GDMR_CNT_WORK_OUT]);
+    }
+    return flips;
+  }
+
+  void fetch(Mesh& out) override {
+    out.points.resize(nv_);
+    out.vert_kind.resize(nv_);
+    out.tri_v.resize(3 * size_t(nt_));
+    out.tri_n.resize(3 * size_t(nt_));
+    out.tri_seg.resize(3 * size_t(nt_));
+    out.tri_region.resize(nt_);
+    buf_[GDMR_BUF_POINTS].download(out.points);
+    buf_[GDMR_BUF_VERT_KIND].download(out.vert_kind);
+    buf_[GDMR_BUF_TRI_V].download(out.tri_v);
+    buf_[GDMR_BUF_TRI_N].download(out.tri_n);
+    buf_[GDMR_BUF_TRI_SEG].download(out.tri_seg);
+    buf_[GDMR_BUF_TRI_REGION].download(out.tri_region);
+  }
+
+  uint32_t num_triangles() const override { return nt_; }
+  uint32_t num_vertices() const override { return nv_; }
+
+  std::vector<PassProfile> profile() const override {
+    std::vector<PassProfile> out;
+    for (auto& [name, p] : profile_) out.push_back(p);
+    std::sort(out.begin(), out.end(), [](const PassProfile& a, const PassProfile& b) { return a.ms > b.ms; });
+    return out;
+  }
+
+  uint64_t device_bytes() const override {
+    uint64_t total = table_.size();
+    for (const auto& b : buf_) total += b.size();
+    return total;
+  }
+
+ private:
+  PassParams params(uint32_t n) const {
+    PassParams p = params_;
+    p.table = table_.device_address();
+    p.n = n;
+    p.num_triangles = nt_;
+    p.num_vertices = nv_;
+    p.cand_capacity = static_cast<uint32_t>(std::min<VkDeviceSize>(buf_[GDMR_BUF_CANDS].size() / 56, UINT32_MAX));
+    p.fp_capacity = static_cast<uint32_t>(std::min<VkDeviceSize>(buf_[GDMR_BUF_FOOTPRINT].size() / 4, UINT32_MAX));
+    return p;
+  }
+
+  // Grows a buffer to at least `bytes` (geometrically, so repeated growth stays amortised).
+  void ensure(uint32_t b, VkDeviceSize bytes) {
+    if (buf_[b].size() >= bytes) return;
+    buf_[b].grow(std::max<VkDeviceSize>(bytes, buf_[b].size() + buf_[b].size() / 2));
+    table_dirty_ = true;
+  }
+  void reserve(uint32_t vertices, uint32_t triangles) {
+    if (triangles > GDMR_MAX_TRIANGLES) throw LimitError("mesh would exceed the 2^30 triangles an edge reference can address");
+    for (uint32_t b = 0; b < GDMR_NUM_BUFFERS; ++b) {
+      if (kSpecs[b].per == Per::kVertex) ensure(b, kSpecs[b].bytes * vertices);
+      if (kSpecs[b].per == Per::kTriangle) ensure(b, kSpecs[b].bytes * triangles);
+    }
+  }
+  void sync_table() {
+    if (!table_dirty_) return;
+    uint64_t addr[GDMR_NUM_BUFFERS];
+    for (uint32_t b = 0; b < GDMR_NUM_BUFFERS; ++b) addr[b] = buf_[b].device_address();
+    table_.upload_bytes(addr, sizeof addr);
+    table_dirty_ = false;
+  }
+  void swap_work(uint32_t count) {
+    std::swap(buf_[GDMR_BUF_WORK_IN], buf_[GDMR_BUF_WORK_OUT]);
+    table_dirty_ = true;
+    work_count_ = count;
+  }
+
+  template <class F>
+  void record(F&& body) {
+    ctx_->submit_and_wait([&](VkCommandBuffer cmd) {
+      if (profiler_) profiler_->reset(cmd);
+      body(cmd);
+    });
+    if (!profiler_) return;
+    for (const auto& e : profiler_->results()) {
+      PassProfile& p = profile_[e.name];
+      p.name = e.name;
+      p.ms += e.ms;
+      p.dispatches += e.count;
+    }
+  }
+  void clear_counters(VkCommandBuffer cmd) {
+    vkCmdFillBuffer(cmd, buf_[GDMR_BUF_COUNTERS].handle(), 0, 4 * GDMR_NUM_COUNTERS, 0);
+    transfer_to_compute_barrier(cmd);
+  }
+  void dispatch(VkCommandBuffer cmd, ComputePipeline& pipe, const char* name, const PassParams& p) {
+    if (p.n == 0) return;
+    if (profiler_) profiler_->begin(cmd, name);
+    pipe.push(cmd, p);
+    pipe.dispatch(cmd, pipe.groups_for(p.n));
+    compute_barrier(cmd);
+    if (profiler_) profiler_->end(cmd, name);
+  }
+  Counters read_counters() {
+    Counters c;
+    buf_[GDMR_BUF_COUNTERS].download_bytes(c.v, sizeof c.v);
+    return c;
+  }
+  void check_overflow(const Counters& c, const char* pass) {
+    if (c.v[GDMR_CNT_OVERFLOW] & 4u) throw std::logic_error(std::string(pass) + ": flip work list overflowed its capacity");
+  }
+
+  // Runs a classify pass (re-running it after growing the candidate pools when they overflowed) and downloads
+  // the candidates and their footprints into `out`.
+  // With `with_census`, census.comp runs in the same submit.
+  Counters run_classify(ComputePipeline* pipe, const char* name, CandidateSet* out, bool with_census = false) {
+    for (;;) {
+      sync_table();
+      PassParams p = params(nt_);
+      p.epoch = ++epoch_;
+      record([&](VkCommandBuffer cmd) {
+        clear_counters(cmd);
+        if (with_census) dispatch(cmd, *census_, "census", p);
+        if (pipe) dispatch(cmd, *pipe, name, p);
+      });
+      Counters c = read_counters();
+      if (c.v[GDMR_CNT_OVERFLOW] & 1u) {
+        ensure(GDMR_BUF_CANDS, VkDeviceSize(56) * c.v[GDMR_CNT_CANDS] + 56);
+        ensure(GDMR_BUF_FOOTPRINT, VkDeviceSize(4) * c.v[GDMR_CNT_FOOTPRINT] + 4);
+        continue;
+      }
+      if (out && c.v[GDMR_CNT_CANDS]) {
+        const size_t n0 = out->cands.size(), f0 = out->footprint.size();
+        out->cands.resize(n0 + c.v[GDMR_CNT_CANDS]);
+        out->footprint.resize(f0 + c.v[GDMR_CNT_FOOTPRINT]);
+        buf_[GDMR_BUF_CANDS].download(std::span<Candidate>(out->cands.data() + n0, c.v[GDMR_CNT_CANDS]));
+        buf_[GDMR_BUF_FOOTPRINT].download(std::span<uint32_t>(out->footprint.data() + f0, c.v[GDMR_CNT_FOOTPRINT]));
+        if (f0)
+          for (size_t i = n0; i < out->cands.size(); ++i) out->cands[i].fp_begin += static_cast<uint32_t>(f0);
+      }
+      return c;
+    }
+  }
+
+  TriangleCensus census_of(const Counters& c) const {
+    TriangleCensus cs;
+    cs.triangles = nt_;
+    cs.poor = c.v[GDMR_CNT_POOR];
+    cs.exempt = c.v[GDMR_CNT_EXEMPT];
+    cs.rejected = c.v[GDMR_CNT_REJECTED];
+    float worst;
+    std::memcpy(&worst, &c.v[GDMR_CNT_WORST_RATIO], 4);
+    cs.worst_ratio = worst;
+    cs.mean_quality = nt_ ? double(c.qsum()) / GDMR_QUALITY_SCALE / nt_ : 0;
+    return cs;
+  }
+
+  VulkanBackendOptions opt_;
+  RefineOptions opt_refine_;
+  std::unique_ptr<VkContext> owned_ctx_;
+  VkContext* ctx_ = nullptr;
+  std::unique_ptr<ComputePipeline> classify_segments_, classify_triangles_, census_, insert_, insert_link_, flip_mark_,
+      flip_apply_, flip_link_;
+  std::unique_ptr<Profiler> profiler_;
+  std::map<std::string, PassProfile> profile_;
+  VkBufferBox buf_[GDMR_NUM_BUFFERS];
+  VkBufferBox table_;
+  bool table_dirty_ = true;
+  PassParams params_;
+  Mesh* host_ = nullptr;
+  uint32_t nv_ = 0, nt_ = 0, ns_ = 0, epoch_ = 0, work_count_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<VulkanBackendApi> make_vulkan_backend(const VulkanBackendOptions& opt) {
+  return std::make_unique<VulkanBackend>(opt);
+}
+
+}  // namespace gdmr

@@ -1,0 +1,40 @@
+// The Vulkan compute backend: the refinement passes as GLSL compute shaders (shaders/*.comp) over device-resident
+// SoA mesh buffers; the host selects the independent sets (the paper's method). The mesh stays on the GPU from
+// load() to fetch().
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "backends/vulkan/vk_pipeline.h"
+#include "refine/backend.h"
+
+namespace gdmr {
+
+class VkContext;
+
+struct VulkanBackendOptions {
+  int device_index = -1;          // -1: GDMR_VK_DEVICE, else the best device (discrete first)
+  VkContext* context = nullptr;   // use this context (a viewer's) instead of creating one; not owned
+  bool profile = false;           // GPU timestamps per pass (--profile)
+};
+
+// Cumulative GPU time of one pass over a run.
+struct PassProfile {
+  std::string name;
+  double ms = 0;
+  uint64_t dispatches = 0;
+};
+
+class VulkanBackendApi : public Backend {
+ public:
+  virtual const VkContext& context() const = 0;
+  virtual std::vector<PassProfile> profile() const = 0;
+  // Bytes of device memory held by the mesh and work buffers now.
+  virtual uint64_t device_bytes() const = 0;
+};
+
+// Throws VulkanError when there is no suitable device.
+std::unique_ptr<VulkanBackendApi> make_vulkan_backend(const VulkanBackendOptions& opt = {});
+
+}  // namespace gdmr
