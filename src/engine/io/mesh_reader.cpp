@@ -1,0 +1,197 @@
+#include "io/mesh_reader.h"
+
+#include <cerrno>
+#include <charconv>
+#include <cstdio>
+#include <cstring>
+#include <algorithm>
+#include <map>
+#include <stdexcept>
+#include <string_view>
+
+#include "core/adjacency.h"
+#include "core/error.h"
+#include "core/geometry.h"
+
+namespace gdmr {
+
+namespace {
+
+// The whole file in one allocation: growing a string chunk by chunk cost more than parsing it.
+std::string slurp(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw InputError(path + ": cannot open: " + std::strerror(errno));
+  std::string s;
+  if (std::fseek(f, 0, SEEK_END) == 0) {
+    const long size = std::ftell(f);
+    if (size > 0) s.resize(static_cast<size_t>(size));
+    std::rewind(f);
+  }
+  size_t got = s.empty() ? 0 : std::fread(s.data(), 1, s.size(), f);
+  s.resize(got);
+  // Not seekable (a pipe) or grown meanwhile: read on in chunks.
+  char buf[1 << 16];
+  for (size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) s.append(buf, n);
+  const bool bad = std::ferror(f);
+  std::fclose(f);
+  if (bad) throw InputError(path + ": read error");
+  return s;
+}
+
+// Walks the records (non-blank, non-comment lines) of a Triangle file, splitting each into tokens.
+class Records {
+ public:
+  Records(std::string path) : path_(std::move(path)), text_(slurp(path_)) {}
+
+  // Advances to the next record; false at the end of the file.
+  bool next() {
+    while (pos_ < text_.size()) {
+      const size_t eol = std::min(text_.find('\n', pos_), text_.size());
+      ++line_;
+      // The comment search stays inside the line: searching the rest of the file would make reading quadratic.
+      const char* hash = static_cast<const char*>(std::memchr(text_.data() + pos_, '#', eol - pos_));
+      const size_t end = hash ? static_cast<size_t>(hash - text_.data()) : eol;
+      tokens_.clear();
+      for (size_t i = pos_; i < end;) {
+        while (i < end && is_space(text_[i])) ++i;
+        const size_t b = i;
+        while (i < end && !is_space(text_[i])) ++i;
+        if (i > b) tokens_.emplace_back(text_.data() + b, i - b);
+      }
+      pos_ = eol + 1;
+      if (!tokens_.empty()) return true;
+    }
+    return false;
+  }
+  void need_next(const char* what) {
+    if (!next()) throw InputError(path_ + ":" + std::to_string(line_) + ": unexpected end of file, expected " + what);
+  }
+  size_t size() const { return tokens_.size(); }
+  long long integer(size_t i, const char* what) const {
+    long long v = 0;
+    if (i >= tokens_.size()) fail(std::string("missing ") + what);
+    auto t = strip_plus(tokens_[i]);
+    const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (r.ec != std::errc() || r.ptr != t.data() + t.size()) fail(std::string("bad ") + what + " '" + std::string(tokens_[i]) + "'");
+    return v;
+  }
+  double real(size_t i, const char* what) const {
+    double v = 0;
+    if (i >= tokens_.size()) fail(std::string("missing ") + what);
+    auto t = strip_plus(tokens_[i]);
+    const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (r.ec != std::errc() || r.ptr != t.data() + t.size()) fail(std::string("bad ") + what + " '" + std::string(tokens_[i]) + "'");
+    return v;
+  }
+  [[noreturn]] void fail(const std::string& msg) const {
+    throw InputError(path_ + ":" + std::to_string(line_) + ": " + msg);
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  static bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+  static std::string_view strip_plus(std::string_view t) { return !t.empty() && t[0] == '+' ? t.substr(1) : t; }
+  std::string path_, text_;
+  size_t pos_ = 0;
+  int line_ = 0;
+  std::vector<std::string_view> tokens_;
+};
+
+}  // namespace
+
+Mesh read_triangle_mesh(const std::string& node_path, const std::string& ele_path, TriangleMeshFileInfo* info) {
+  TriangleMeshFileInfo local;
+  TriangleMeshFileInfo& fi = info ? *info : local;
+  fi = TriangleMeshFileInfo{};
+  Mesh m;
+
+  // ---- .node ----
+  Records node(node_path);
+  node.need_next("the .node header");
+  const long long nv = node.integer(0, "vertex count");
+  const long long dim = node.size() > 1 ? node.integer(1, "dimension") : 2;
+  const long long na = node.size() > 2 ? node.integer(2, "attribute count") : 0;
+  const long long nb = node.size() > 3 ? node.integer(3, "boundary marker count") : 0;
+  if (nv < 0 || nv > 0xFFFFFFF0ll) node.fail("bad vertex count " + std::to_string(nv));
+  if (dim != 2) node.fail("dimension must be 2, not " + std::to_string(dim));
+  if (na < 0 || na > 1000000) node.fail("bad attribute count " + std::to_string(na));
+  if (nb != 0 && nb != 1) node.fail("boundary marker count must be 0 or 1, not " + std::to_string(nb));
+  fi.num_point_attrs = static_cast<int>(na);
+  m.points.resize(nv);
+  fi.point_markers.assign(nv, 0);
+  fi.point_attrs.assign(nv, {});
+  for (long long v = 0; v < nv; ++v) {
+    node.need_next("a vertex line");
+    const long long id = node.integer(0, "vertex index");
+    if (v == 0) {
+      if (id != 0 && id != 1) node.fail("first vertex must be numbered 0 or 1, not " + std::to_string(id));
+      fi.first_index = static_cast<int>(id);
+    }
+    if (id != v + fi.first_index)
+      node.fail("vertex numbered " + std::to_string(id) + ", expected " + std::to_string(v + fi.first_index));
+    m.points[v] = {node.real(1, "x coordinate"), node.real(2, "y coordinate")};
+    auto& attrs = fi.point_attrs[v];
+    attrs.resize(na);
+    for (long long j = 0; j < na; ++j) attrs[j] = node.real(3 + j, "vertex attribute");
+    if (nb) fi.point_markers[v] = static_cast<int>(node.integer(3 + na, "boundary marker"));
+  }
+  m.vert_kind.assign(nv, GDMR_VERT_FREE);
+  m.num_input_vertices = static_cast<uint32_t>(nv);
+
+  // ---- .ele ----
+  Records ele(ele_path);
+  ele.need_next("the .ele header");
+  const long long nt = ele.integer(0, "triangle count");
+  const long long corners = ele.size() > 1 ? ele.integer(1, "nodes per triangle") : 3;
+  const long long ta = ele.size() > 2 ? ele.integer(2, "attribute count") : 0;
+  if (nt < 0 || nt > GDMR_MAX_TRIANGLES) ele.fail("bad triangle count " + std::to_string(nt));
+  if (corners != 3 && corners != 6) ele.fail("nodes per triangle must be 3 or 6, not " + std::to_string(corners));
+  if (ta < 0 || ta > 1000000) ele.fail("bad attribute count " + std::to_string(ta));
+  fi.num_triangle_attrs = static_cast<int>(ta);
+  m.reserve_triangles(nt);
+  std::map<double, uint32_t> region_of;  // attribute value -> region index
+  uint64_t clockwise = 0, counterclockwise = 0;
+  for (long long t = 0; t < nt; ++t) {
+    ele.need_next("a triangle line");
+    const long long id = ele.integer(0, "triangle index");
+    if (id != t + fi.first_index)
+      ele.fail("triangle numbered " + std::to_string(id) + ", expected " + std::to_string(t + fi.first_index));
+    uint32_t c[3];
+    for (int i = 0; i < 3; ++i) {
+      const long long v = ele.integer(1 + i, "vertex index") - fi.first_index;
+      if (v < 0 || v >= nv) ele.fail("vertex " + std::to_string(v + fi.first_index) + " does not exist");
+      c[i] = static_cast<uint32_t>(v);
+    }
+    if (c[0] == c[1] || c[1] == c[2] || c[2] == c[0]) ele.fail("triangle repeats a vertex");
+    const double a2 = area2(m.points[c[0]], m.points[c[1]], m.points[c[2]]);
+    clockwise += a2 < 0;
+    counterclockwise += a2 > 0;
+    uint32_t region = GDMR_NONE;
+    if (ta > 0) {
+      const double a = ele.real(1 + corners, "triangle attribute");
+      fi.triangle_attrs.push_back(a);
+      auto [it, fresh] = region_of.try_emplace(a, static_cast<uint32_t>(m.regions.size()));
+      if (fresh) {
+        const Vec2 p = (m.points[c[0]] + m.points[c[1]] + m.points[c[2]]) * (1.0 / 3.0);
+        m.regions.push_back(Region{p, a, -1});
+      }
+      region = it->second;
+    }
+    m.add_triangle(c[0], c[1], c[2], region);
+  }
+
+  // A file written clockwise throughout (a mirrored export) is turned around as a whole. Single inverted
+  // triangles are kept as listed: flipping one would break the consistent orientation link_neighbours needs,
+  // and the mesh checker is the place to report them.
+  if (clockwise > counterclockwise)
+    for (uint32_t t = 0; t < m.num_triangles(); ++t) std::swap(m.tri_v[3 * t + 1], m.tri_v[3 * t + 2]);
+
+  try {
+    link_neighbours(m);
+  } catch (const std::runtime_error& e) {
+    throw InputError(ele_path + ": " + e.what());
+  }
+  return m;
+}
+
+}  // namespace gdmr
