@@ -9,4 +9,8 @@ target_compile_definitions(gdmr_tests PRIVATE
   GDMR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   GDMR_CLI_PATH="$<TARGET_FILE:gdmr>")
 add_dependencies(gdmr_tests gdmr)
+if(TARGET gdmr_vulkan)
+  target_link_libraries(gdmr_tests PRIVATE gdmr_vulkan)
+  target_compile_definitions(gdmr_tests PRIVATE GDMR_HAVE_VULKAN=1)
+endif()
 gtest_discover_tests(gdmr_tests DISCOVERY_TIMEOUT 60)
