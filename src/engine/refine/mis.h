@@ -16,7 +16,15 @@ class HostMis {
 
  private:
   std::vector<uint32_t> stamp_;  // per triangle: round in which it was claimed
-  std::vector<uint32_t> order_, winners_;
+  std::vector<uint32_t> order_, tmp_, winners_;
+  // Selection order as one key compared as (hi, lo) unsigned; see mis.cpp.
+  struct SortKey {
+    uint64_t hi;
+    uint32_t lo;
+  };
+  std::vector<SortKey> keys_;
+  static SortKey key_of(const Candidate& c);
+  static void radix_pass(const std::vector<SortKey>& keys, std::vector<uint32_t>& order, std::vector<uint32_t>& tmp, int d);
   uint32_t round_ = 0;
 };
 
