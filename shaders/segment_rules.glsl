@@ -1,10 +1,11 @@
 /* Split points and the small-angle exemption: the same rules as src/engine/refine/segment_rules.cpp. */
 
-bool small_end(uint s, uint v) {
+bool end_flag(uint s, uint v, uint bit_a, uint bit_b) {
   uint f = g_seg_flags.v[s];
-  return (g_segments.v[3u * s] == v && (f & GDMR_SEG_SMALL_A) != 0u) ||
-         (g_segments.v[3u * s + 1u] == v && (f & GDMR_SEG_SMALL_B) != 0u);
+  return (g_segments.v[3u * s] == v && (f & bit_a) != 0u) || (g_segments.v[3u * s + 1u] == v && (f & bit_b) != 0u);
 }
+bool small_end(uint s, uint v) { return end_flag(s, v, GDMR_SEG_SMALL_A, GDMR_SEG_SMALL_B); }
+bool shared_end(uint s, uint v) { return end_flag(s, v, GDMR_SEG_SHARED_A, GDMR_SEG_SHARED_B); }
 
 /* 2^round(log2 x) without transcendentals (GLSL has none for doubles): x = m 2^e with m in [0.5, 1). */
 double pow2_nearest(double x) {
@@ -16,8 +17,8 @@ double pow2_nearest(double x) {
 dvec2 split_point(uint a, uint b, uint s) {
   dvec2 pa = P(a), pb = P(b);
   if ((pc.flags & GDMR_PF_SHELLS) != 0u) {
-    bool sa = g_vert_kind.v[a] == GDMR_VERT_INPUT && small_end(s, a);
-    bool sb = g_vert_kind.v[b] == GDMR_VERT_INPUT && small_end(s, b);
+    bool sa = g_vert_kind.v[a] == GDMR_VERT_INPUT && shared_end(s, a);
+    bool sb = g_vert_kind.v[b] == GDMR_VERT_INPUT && shared_end(s, b);
     if (sa != sb) {
       dvec2 from = sa ? pa : pb, to = sa ? pb : pa;
       double len = sqrt(dist2(from, to));

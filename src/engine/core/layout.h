@@ -44,9 +44,12 @@
 #define GDMR_LOC_IN_TRIANGLE 0u  /* strictly inside triangle `where` -> 1-to-3 split */
 #define GDMR_LOC_ON_EDGE 1u      /* on edge `where` (an edge reference) -> 2-to-4 split (2-to-2... 1-to-2 on the boundary) */
 
-/* Per-segment small-angle flags (segment_rules.h): the segment's endpoint a / b meets another segment at a small angle. */
+/* Per-segment endpoint flags (refine/segment_rules.h): endpoint a / b meets another segment at a small angle
+ * (the triangle exemption), or meets another segment at all (concentric-shell splits). */
 #define GDMR_SEG_SMALL_A 1u
 #define GDMR_SEG_SMALL_B 2u
+#define GDMR_SEG_SHARED_A 4u
+#define GDMR_SEG_SHARED_B 8u
 
 /* Largest cavity (conflict footprint) a GPU candidate reports; a larger one is truncated. That is safe: the located
  * triangle(s) always come first, so two winners never split the same triangle, and the flips that follow restore
@@ -63,7 +66,7 @@
 #define GDMR_BUF_TRI_SEG 4u      /* 3 uint per triangle */
 #define GDMR_BUF_TRI_REGION 5u   /* uint per triangle */
 #define GDMR_BUF_SEGMENTS 6u     /* 3 uint per input segment: a, b, marker */
-#define GDMR_BUF_SEG_FLAGS 7u    /* uint per input segment: GDMR_SEG_SMALL_A | GDMR_SEG_SMALL_B */
+#define GDMR_BUF_SEG_FLAGS 7u    /* uint per input segment: GDMR_SEG_SMALL_* | GDMR_SEG_SHARED_* */
 #define GDMR_BUF_REGIONS 8u      /* double2 per region: attribute, max area */
 #define GDMR_BUF_CANDS 9u        /* 56-byte candidate records */
 #define GDMR_BUF_FOOTPRINT 10u   /* uint pool of footprint triangles */

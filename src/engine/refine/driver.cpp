@@ -64,8 +64,11 @@ bool Refiner::step() {
   it.candidates = set_.cands.size();
   if (set_.cands.empty()) {
     report_.seconds_classify += it.seconds_classify;
-    finish(StopReason::kConverged, census.exempt ? "no poor triangle left except next to small input angles"
-                                                 : "no poor triangle left");
+    std::string why = census.exempt ? "no poor triangle left except next to small input angles" : "no poor triangle left";
+    // A poor triangle that yields no candidate (its circumcentre cannot be located, or its split is below
+    // floating-point resolution) is said, never hidden.
+    if (census.poor) why = std::to_string(census.poor) + " poor triangles left that no insertion can fix";
+    finish(StopReason::kConverged, why);
     return false;
   }
 

@@ -13,10 +13,16 @@ double angle_at(Vec2 v, Vec2 p, Vec2 q) {
   return std::atan2(std::fabs(cross(a, b)), dot(a, b)) * 57.29577951308232;
 }
 
-// Does input segment s have endpoint v flagged small-angle?
-bool small_end(const Mesh& m, const std::vector<uint32_t>& flags, uint32_t s, uint32_t v) {
+// Does input segment s have endpoint v flagged with `bit_a` (endpoint a) / `bit_b` (endpoint b)?
+bool end_flag(const Mesh& m, const std::vector<uint32_t>& flags, uint32_t s, uint32_t v, uint32_t bit_a, uint32_t bit_b) {
   const Segment& g = m.segments[s];
-  return (g.a == v && (flags[s] & GDMR_SEG_SMALL_A)) || (g.b == v && (flags[s] & GDMR_SEG_SMALL_B));
+  return (g.a == v && (flags[s] & bit_a)) || (g.b == v && (flags[s] & bit_b));
+}
+bool small_end(const Mesh& m, const std::vector<uint32_t>& flags, uint32_t s, uint32_t v) {
+  return end_flag(m, flags, s, v, GDMR_SEG_SMALL_A, GDMR_SEG_SMALL_B);
+}
+bool shared_end(const Mesh& m, const std::vector<uint32_t>& flags, uint32_t s, uint32_t v) {
+  return end_flag(m, flags, s, v, GDMR_SEG_SHARED_A, GDMR_SEG_SHARED_B);
 }
 
 }  // namespace
@@ -47,6 +53,8 @@ std::vector<uint32_t> small_angle_flags(const Mesh& m, double threshold_deg) {
       for (uint32_t j = i + 1; j < start[v + 1]; ++j) {
         const Segment &s1 = m.segments[inc[i]], &s2 = m.segments[inc[j]];
         const uint32_t o1 = s1.a == v ? s1.b : s1.a, o2 = s2.a == v ? s2.b : s2.a;
+        flags[inc[i]] |= s1.a == v ? GDMR_SEG_SHARED_A : GDMR_SEG_SHARED_B;
+        flags[inc[j]] |= s2.a == v ? GDMR_SEG_SHARED_A : GDMR_SEG_SHARED_B;
         if (angle_at(m.points[v], m.points[o1], m.points[o2]) >= threshold_deg) continue;
         flags[inc[i]] |= s1.a == v ? GDMR_SEG_SMALL_A : GDMR_SEG_SMALL_B;
         flags[inc[j]] |= s2.a == v ? GDMR_SEG_SMALL_A : GDMR_SEG_SMALL_B;
@@ -59,8 +67,8 @@ std::vector<uint32_t> small_angle_flags(const Mesh& m, double threshold_deg) {
 Vec2 split_point(const Mesh& m, const std::vector<uint32_t>& flags, bool shells, uint32_t a, uint32_t b, uint32_t s) {
   const Vec2 pa = m.points[a], pb = m.points[b];
   if (shells) {
-    const bool sa = m.vert_kind[a] == GDMR_VERT_INPUT && small_end(m, flags, s, a);
-    const bool sb = m.vert_kind[b] == GDMR_VERT_INPUT && small_end(m, flags, s, b);
+    const bool sa = m.vert_kind[a] == GDMR_VERT_INPUT && shared_end(m, flags, s, a);
+    const bool sb = m.vert_kind[b] == GDMR_VERT_INPUT && shared_end(m, flags, s, b);
     if (sa != sb) {
       const Vec2 from = sa ? pa : pb, to = sa ? pb : pa;
       const double len = std::sqrt(dist2(from, to));

@@ -10,17 +10,19 @@
 
 namespace gdmr {
 
-// Per input segment: bit 0 set when its endpoint a meets another segment at an angle below the threshold, bit 1
-// the same for endpoint b (GDMR_SEG_SMALL_A / _B in layout.h). Those ends get concentric-shell splits and the triangle exemption.
+// Per input segment: GDMR_SEG_SMALL_A / _B (layout.h) when its endpoint a / b meets another segment at an angle
+// below the threshold (those ends get the triangle exemption), GDMR_SEG_SHARED_A / _B when it meets another
+// segment there at all (those ends get concentric-shell splits).
 std::vector<uint32_t> small_angle_flags(const Mesh& m, double threshold_deg);
 
 // 2^round(log2 x), computed exactly from the binary exponent (GLSL has no double log2/exp2; both sides use this).
 double pow2_nearest(double x);
 
 // Split point of subsegment (a, b) lying on input segment s. With shells on, a subsegment with exactly one end at an
-// input vertex flagged small-angle is split at the power of two distance from that vertex nearest to half its length
-// (Ruppert / Shewchuk's concentric shells), so subsegments around a small angle end on common circles and stop
-// encroaching each other; every other subsegment is split at its midpoint.
+// input vertex where segments meet is split at the power-of-two distance from that vertex nearest to half its
+// length (Ruppert / Shewchuk's concentric shells, applied at every shared vertex as Triangle does): subsegments
+// around a corner then end on common circles, so they stop encroaching each other at small angles and the corner
+// triangle can become isosceles at obtuse ones. Every other subsegment is split at its midpoint.
 Vec2 split_point(const Mesh& m, const std::vector<uint32_t>& flags, bool shells, uint32_t a, uint32_t b, uint32_t s);
 
 // True when the triangle's shortest edge joins two points lying on different segments that meet at a shared input
