@@ -218,6 +218,9 @@ class VulkanBackend final : public VulkanBackendApi {
     return out;
   }
 
+  VkBuffer buffer(uint32_t which) const override { return buf_[which].handle(); }
+  VkDeviceAddress buffer_address(uint32_t which) const override { return buf_[which].device_address(); }
+
   uint64_t device_bytes() const override {
     uint64_t total = table_.size();
     for (const auto& b : buf_) total += b.size();

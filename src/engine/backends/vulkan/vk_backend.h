@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <vulkan/vulkan.h>
+
 #include "backends/vulkan/vk_pipeline.h"
 #include "refine/backend.h"
 
@@ -32,6 +34,10 @@ class VulkanBackendApi : public Backend {
   virtual std::vector<PassProfile> profile() const = 0;
   // Bytes of device memory held by the mesh and work buffers now.
   virtual uint64_t device_bytes() const = 0;
+  // A mesh or work buffer (GDMR_BUF_* in core/layout.h), for a viewer that draws straight from the device
+  // arrays. Valid until the next pass (buffers are reallocated when they grow).
+  virtual VkBuffer buffer(uint32_t which) const = 0;
+  virtual VkDeviceAddress buffer_address(uint32_t which) const = 0;
 };
 
 // Throws VulkanError when there is no suitable device.
