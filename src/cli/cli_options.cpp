@@ -1,0 +1,302 @@
+#include "cli_options.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+namespace gdmr {
+
+#ifndef GDMR_VERSION
+#define GDMR_VERSION "0.1.0"  // keep in step with project(VERSION) in the top-level CMakeLists.txt
+#endif
+
+namespace {
+
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() > suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// The number glued to a switch letter at w[i]: Triangle takes the digits and dots that follow. For -a an exponent
+// is accepted too (areas in square kilometres vs. millimetres need one), which Triangle does not do; an 'e' only
+// counts as an exponent when a digit (or a sign and a digit) follows, so "-pa0.5e" still asks for an .edge file.
+// Leaves i on the last character consumed.
+std::string take_number(const std::string& w, size_t& i, bool allow_exponent) {
+  size_t j = i + 1;
+  std::string s;
+  while (j < w.size() && (is_digit(w[j]) || w[j] == '.')) s += w[j++];
+  if (allow_exponent && !s.empty() && j < w.size() && (w[j] == 'e' || w[j] == 'E')) {
+    size_t k = j + 1;
+    if (k < w.size() && (w[k] == '+' || w[k] == '-')) ++k;
+    if (k < w.size() && is_digit(w[k])) {
+      s.append(w, j, k - j);
+      j = k;
+      while (j < w.size() && is_digit(w[j])) s += w[j++];
+    }
+  }
+  i = j - 1;
+  return s;
+}
+
+// Strict conversions: Triangle's strtod would read "30.5.5" as 30.5; a typo like that should not pass silently.
+double to_double(const std::string& s, const std::string& what) {
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v))
+    throw UsageError(what + ": '" + s + "' is not a number");
+  return v;
+}
+
+int64_t to_count(const std::string& s, const std::string& what) {
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(s.c_str(), &end, 10);
+  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || v < 0)
+    throw UsageError(what + ": '" + s + "' is not a non-negative whole number");
+  return static_cast<int64_t>(v);
+}
+
+// Triangle switches gdmr knows but does not implement: refusing them with the reason beats silently producing a
+// different mesh than the user expects.
+const char* unsupported_reason(char c) {
+  switch (c) {
+    case 'r': return "refining an existing mesh (-r)";
+    case 'u': return "a user-defined triangle test (-u)";
+    case 'j': return "jettisoning unused vertices (-j)";
+    case 'o': return "second-order triangles (-o2)";
+    case 'v': return "Voronoi diagram output (-v)";
+    case 'g': return "OFF (Geomview) output (-g)";
+    case 'B': return "leaving out boundary markers (-B)";
+    case 'I': return "leaving out iteration numbers (-I); --output BASE names the output files instead";
+    case 'O': return "ignoring holes (-O)";
+    case 'X': return "turning exact arithmetic off (-X)";
+    case 's': return "recovering segments by splitting (-s); -D starts from a conforming Delaunay triangulation";
+    case 'L': return "-L";
+    case 'w':
+    case 'W': return "weighted triangulations (-w, -W)";
+    default: return nullptr;
+  }
+}
+
+void parse_switches(const std::string& word, CliOptions& o) {
+  const std::string w = word.substr(1);  // without the dash
+  int y_count = 0;
+  for (size_t i = 0; i < w.size(); ++i) {
+    const char c = w[i];
+    switch (c) {
+      case 'p': o.pslg = true; break;
+      case 'q': {
+        o.quality = true;
+        const std::string n = take_number(w, i, false);
+        if (!n.empty()) {
+          o.min_angle_deg = to_double(n, "-q (minimum angle in degrees)");
+          if (o.min_angle_deg < 0 || o.min_angle_deg >= 60)
+            throw UsageError("-q" + n + ": the minimum angle must be at least 0 and below 60 degrees");
+          if (o.min_angle_deg > 34)
+            o.notes.push_back("-q" + n + ": minimum angles above about 34 degrees may keep refinement from ending; "
+                              "-S or --max-iterations puts a limit on it");
+        }
+        break;
+      }
+      case 'a': {
+        const std::string n = take_number(w, i, true);
+        if (n.empty()) {
+          o.regional_areas = true;
+        } else {
+          o.max_area = to_double(n, "-a (maximum triangle area)");
+          if (!(o.max_area > 0)) throw UsageError("-a" + n + ": the maximum area must be greater than zero");
+        }
+        break;
+      }
+      case 'A': o.region_attributes = true; break;
+      case 'c': o.convex_hull = true; break;
+      case 'D': o.conforming = true; break;
+      case 'Y': ++y_count; break;
+      case 'S': {
+        const std::string n = take_number(w, i, false);
+        o.max_steiner = n.empty() ? 0 : to_count(n, "-S (maximum number of Steiner points)");
+        break;
+      }
+      case 'Q': o.quiet = true; break;
+      case 'V': ++o.verbose; break;
+      case 'N': o.no_node = true; break;
+      case 'E': o.no_ele = true; break;
+      case 'P': o.no_poly = true; break;
+      case 'z': o.zero_based = true; break;
+      case 'e': o.edges = true; break;
+      case 'n': o.neighbours = true; break;
+      case 'C': o.check = true; break;
+      case 'h':
+      case 'H':
+      case '?': o.help = true; break;
+      case 'i':
+      case 'F':
+      case 'l':
+        // Triangle's choice of Delaunay algorithm; the result is the same triangulation whichever is used.
+        o.notes.push_back(std::string("-") + c + " (Triangle's choice of triangulation algorithm) is ignored");
+        break;
+      default:
+        if (const char* why = unsupported_reason(c))
+          throw UsageError(std::string("switch -") + c + " in '" + word + "': " + why +
+                           " is not supported by gdmr (see docs/CLI.md)");
+        throw UsageError(std::string("unknown switch -") + c + " in '" + word + "' (gdmr -h lists the switches)");
+    }
+  }
+  if (y_count > 0) o.no_boundary_steiner = std::max(o.no_boundary_steiner, std::min(y_count, 2));
+}
+
+// Triangle's input naming: a .node or .poly suffix is stripped (a .poly also switches -p on); a name without
+// either suffix reads name.poly with -p and name.node without.
+void resolve_names(const std::string& arg, const std::string& output, CliOptions& o) {
+  std::string base;
+  if (ends_with(arg, ".node")) {
+    base = arg.substr(0, arg.size() - 5);
+    o.input = arg;
+    o.input_is_node = true;
+  } else if (ends_with(arg, ".poly")) {
+    base = arg.substr(0, arg.size() - 5);
+    o.input = arg;
+    o.pslg = true;
+  } else if (ends_with(arg, ".ele") || ends_with(arg, ".area")) {
+    throw UsageError(arg + ": refining an existing mesh (Triangle's -r) is not supported by gdmr");
+  } else {
+    base = arg;
+    o.input = arg + (o.pslg ? ".poly" : ".node");
+    o.input_is_node = !o.pslg;
+  }
+  o.output_base = output.empty() ? next_iteration_name(base) : output;
+}
+
+}  // namespace
+
+std::string next_iteration_name(const std::string& base) {
+  const size_t slash = base.find_last_of('/');
+  const size_t name_start = slash == std::string::npos ? 0 : slash + 1;
+  const size_t dot = base.find_last_of('.');
+  // Only a dot inside the file name (not the first character, as Triangle) followed by digits only.
+  if (dot != std::string::npos && dot > name_start && dot + 1 < base.size()) {
+    const std::string tail = base.substr(dot + 1);
+    bool digits = tail.size() <= 9;
+    for (char c : tail) digits = digits && is_digit(c);
+    if (digits) return base.substr(0, dot + 1) + std::to_string(std::stol(tail) + 1);
+  }
+  return base + ".1";
+}
+
+CliOptions parse_command_line(const std::vector<std::string>& args) {
+  CliOptions o;
+  std::vector<std::string> inputs;
+  std::string output;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a.rfind("--", 0) == 0 && a.size() > 2) {
+      std::string name = a.substr(2), value;
+      bool has_value = false;
+      if (const size_t eq = name.find('='); eq != std::string::npos) {
+        value = name.substr(eq + 1);
+        name = name.substr(0, eq);
+        has_value = true;
+      }
+      auto needs_value = [&]() -> std::string {
+        if (has_value) return value;
+        if (i + 1 >= args.size()) throw UsageError("--" + name + " needs a value");
+        return args[++i];
+      };
+      auto no_value = [&]() {
+        if (has_value) throw UsageError("--" + name + " takes no value");
+      };
+      if (name == "backend") {
+        o.backend = needs_value();
+      } else if (name == "output") {
+        output = needs_value();
+        if (output.empty()) throw UsageError("--output needs a non-empty base name");
+      } else if (name == "vtu") {
+        o.vtu = needs_value();
+      } else if (name == "svg") {
+        o.svg = needs_value();
+      } else if (name == "png") {
+        o.png = needs_value();
+      } else if (name == "stats") {
+        o.stats = needs_value();
+      } else if (name == "check") {
+        no_value();
+        o.check = true;
+      } else if (name == "no-shells") {
+        no_value();
+        o.concentric_shells = false;
+      } else if (name == "mean-quality") {
+        const std::string v = needs_value();
+        o.mean_quality = to_double(v, "--mean-quality");
+        if (!(o.mean_quality > 0 && o.mean_quality <= 1))
+          throw UsageError("--mean-quality " + v + ": the mean quality lies in (0, 1]");
+      } else if (name == "max-iterations") {
+        o.max_iterations = to_count(needs_value(), "--max-iterations");
+      } else if (name == "help") {
+        no_value();
+        o.help = true;
+      } else if (name == "version") {
+        no_value();
+        o.version = true;
+      } else {
+        throw UsageError("unknown option " + a + " (gdmr --help lists the options)");
+      }
+    } else if (a.size() > 1 && a[0] == '-') {
+      parse_switches(a, o);
+    } else if (a == "-" || a.empty()) {
+      throw UsageError("'" + a + "' is not an input file name (gdmr reads .poly and .node files, not stdin)");
+    } else {
+      inputs.push_back(a);
+    }
+  }
+  if (o.help || o.version) return o;
+  if (inputs.empty()) throw UsageError("no input file given (gdmr -h shows how to call it)");
+  if (inputs.size() > 1) throw UsageError("more than one input file given: '" + inputs[0] + "' and '" + inputs[1] + "'");
+  resolve_names(inputs[0], output, o);
+  if (o.conforming && o.no_boundary_steiner > 0)
+    o.notes.push_back("-D with -Y: segments that may not be split can stay encroached, so the mesh need not be "
+                      "conforming Delaunay there");
+  return o;
+}
+
+std::string version_text() { return std::string("gdmr ") + GDMR_VERSION + "\n"; }
+
+std::string usage_text() {
+  return R"(gdmr: Delaunay refinement (Ruppert) as data-parallel passes, with Triangle's command line.
+
+usage: gdmr [-switches] [--options] input.poly | input.node
+
+Triangle switches (may be concatenated, numbers follow their letter: -pq30a0.08):
+  -p         triangulate a PSLG (implied by a .poly input)
+  -q[deg]    quality mesh: no angle below deg (default 20.7)
+  -a[area]   no triangle larger than area; -a alone: the .poly's regional area bounds
+  -A         regional attributes: one attribute per triangle in the .ele
+  -c         keep the convex hull (concavities are meshed)
+  -D         conforming Delaunay: every triangle is Delaunay, not only constrained Delaunay
+  -Y / -YY   no Steiner points on boundary segments / on any segment
+  -S[n]      at most n Steiner points (-S alone: none)
+  -z         number output from zero
+  -e / -n    also write .edge / .neigh
+  -N -E -P   do not write .node / .ele / .poly
+  -C         check the result (as --check)
+  -Q / -V    quiet / verbose (quality statistics, phase timings; -VV every iteration)
+  -h         this help
+Long options:
+  --backend cpu|vulkan|cuda|auto   refinement backend (default auto)
+  --output BASE       write BASE.node, BASE.ele, ... (default: input name with its iteration number + 1)
+  --vtu FILE          also write a VTK .vtu file
+  --svg FILE          also write an SVG picture (triangles coloured by smallest angle)
+  --png FILE          also write a PNG picture
+  --stats FILE.json   counts, quality, timings and the per-iteration trace as JSON
+  --check             check the mesh (Delaunay, conformity, requested bounds); exit 3 if it fails
+  --no-shells         split segments at midpoints only (no concentric shells at small input angles)
+  --mean-quality Q    stop once the mean triangle quality reaches Q (implies -q)
+  --max-iterations N  stop after N refinement iterations
+  --help, --version
+Exit status: 0 done, 1 bad input file, 2 bad command line, 3 --check failed, 4 internal error.
+Details: docs/CLI.md
+)";
+}
+
+}  // namespace gdmr

@@ -1,0 +1,68 @@
+// The command line of `gdmr`: Triangle's switch syntax (concatenated letters, numbers glued to their letter,
+// e.g. -pq30a0.08) plus a few long options for what Triangle has no letter for. docs/CLI.md is the user-facing
+// description of every switch; this header only says what each one sets.
+#pragma once
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace gdmr {
+
+// A mistake on the command line (exit status 2). The message is complete and printed as "gdmr: <message>".
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct CliOptions {
+  // --- input and output names (Triangle's rules, see resolve_names in cli_options.cpp) ------------------------
+  std::string input;         // the file that is read
+  bool input_is_node = false;  // read as a point set (.node): no segments, holes or regions
+  std::string output_base;   // files are output_base + ".node", ".ele", ...
+
+  // --- Triangle switches ------------------------------------------------------------------------------------
+  bool pslg = false;              // -p (implied by a .poly input, as in Triangle)
+  bool quality = false;           // -q
+  double min_angle_deg = 20.7;    // -q<deg>
+  double max_area = -1;           // -a<area>
+  bool regional_areas = false;    // -a without a number
+  bool region_attributes = false; // -A
+  bool convex_hull = false;       // -c
+  bool conforming = false;        // -D
+  int no_boundary_steiner = 0;    // -Y = 1, -YY = 2
+  int64_t max_steiner = -1;       // -S<n> (-S alone: 0)
+  bool quiet = false;             // -Q
+  int verbose = 0;                // -V (count)
+  bool no_node = false, no_ele = false, no_poly = false;  // -N -E -P
+  bool zero_based = false;        // -z
+  bool edges = false;             // -e
+  bool neighbours = false;        // -n
+  bool check = false;             // -C or --check
+
+  // --- long options ----------------------------------------------------------------------------------------
+  std::string backend = "auto";
+  std::string vtu, svg, png, stats;
+  bool concentric_shells = true;  // --no-shells clears it
+  double mean_quality = -1;       // --mean-quality
+  int64_t max_iterations = -1;    // --max-iterations
+
+  bool help = false, version = false;
+  std::vector<std::string> notes;  // harmless oddities of the command line, printed as warnings unless -Q
+
+  // Refinement runs for -q, -a, -D (Triangle's rule: all three imply its quality pass) and --mean-quality.
+  bool refines() const { return quality || max_area > 0 || regional_areas || conforming || mean_quality > 0; }
+};
+
+// Parses the arguments after the program name. Throws UsageError. With --help or --version (or -h) the other
+// arguments are still parsed, but no input file is required.
+CliOptions parse_command_line(const std::vector<std::string>& args);
+
+// Triangle's output naming: "dir/name" -> "dir/name.1", "dir/name.1" -> "dir/name.2" (the last dot-separated
+// part of the file name, when it is all digits, is the mesh's iteration number).
+std::string next_iteration_name(const std::string& base);
+
+std::string usage_text();
+std::string version_text();
+
+}  // namespace gdmr

@@ -1,0 +1,275 @@
+#include "run_job.h"
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "check/checker.h"
+#include "check/quality_stats.h"
+#include "backend_select.h"
+#include "progress.h"
+#include "core/error.h"
+#include "io/poly_reader.h"
+#include "io/pslg_validate.h"
+#include "io/stats_json.h"
+#include "io/svg_writer.h"
+#include "io/triangle_writer.h"
+#include "io/vtu_writer.h"
+#include "refine/driver.h"
+#include "triangulate/initial_triangulation.h"
+
+namespace gdmr {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+std::string plural(uint64_t n, const std::string& one, const std::string& many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+// Summary lines: a fixed-width label, then the facts.
+void say(std::ostream& out, bool on, const std::string& label, const std::string& text) {
+  if (!on) return;
+  std::string l = label;
+  l.resize(std::max<size_t>(l.size(), 12), ' ');
+  out << l << ' ' << text << '\n' << std::flush;  // keep the order with progress lines on stderr
+}
+
+void warn_all(std::ostream& err, bool on, const std::vector<std::string>& warnings) {
+  if (!on) return;
+  for (const std::string& w : warnings) err << "gdmr: warning: " << w << '\n';
+}
+
+// Subsegments in the mesh: edges carrying a segment id, each counted once (the boundary side, or the lower
+// triangle of an interior pair).
+uint64_t count_subsegments(const Mesh& m) {
+  uint64_t n = 0;
+  for (uint32_t t = 0; t < m.num_triangles(); ++t)
+    for (uint32_t i = 0; i < 3; ++i) {
+      const uint32_t e = GDMR_EDGE_REF(t, i);
+      if (m.seg(e) == GDMR_NONE) continue;
+      const uint32_t tw = m.twin(e);
+      if (tw == GDMR_NONE || GDMR_EDGE_TRI(tw) > t) ++n;
+    }
+  return n;
+}
+
+RefineOptions refine_options(const CliOptions& o) {
+  RefineOptions r;
+  r.quality = o.quality || o.mean_quality > 0;  // --mean-quality measures the angle criterion's progress
+  r.min_angle_deg = o.min_angle_deg;
+  r.max_area = o.max_area;
+  r.regional_areas = o.regional_areas;
+  r.concentric_shells = o.concentric_shells;
+  r.no_boundary_steiner = o.no_boundary_steiner;
+  r.max_steiner = o.max_steiner;
+  r.max_iterations = o.max_iterations;
+  r.mean_quality_stop = o.mean_quality;
+  return r;
+}
+
+// What the refinement line says, and whether the requested bounds can be expected to hold.
+std::string describe_stop(const RefineReport& r, const RefineOptions& ro, bool& bounds_hold) {
+  const std::string iters = plural(r.iterations, "iteration", "iterations");
+  bounds_hold = false;
+  switch (r.stop) {
+    case StopReason::kConverged:
+      bounds_hold = true;
+      return iters + ", converged: " + r.stop_message;
+    case StopReason::kMeanQuality:
+      return iters + ", stopped: mean quality " + fmt("%.4f", r.final.mean_quality) + " reached --mean-quality " +
+             fmt("%g", ro.mean_quality_stop);
+    case StopReason::kSteinerCap:
+      return iters + ", STOPPED EARLY: Steiner point cap of " + std::to_string(ro.max_steiner) +
+             " reached (-S); " + plural(r.final.poor, "poor triangle remains", "poor triangles remain");
+    case StopReason::kIterationCap:
+      return iters + ", STOPPED EARLY: iteration cap of " + std::to_string(ro.max_iterations) +
+             " reached (--max-iterations); " + plural(r.final.poor, "poor triangle remains", "poor triangles remain");
+    case StopReason::kAborted:
+      return iters + ", aborted: " + r.stop_message;
+  }
+  return iters;
+}
+
+}  // namespace
+
+int run_job(const CliOptions& o, std::ostream& out, std::ostream& err) {
+  const auto t_start = Clock::now();
+  const bool talk = !o.quiet;
+  warn_all(err, talk, o.notes);
+
+  // The backend first: a wrong --backend should fail before the input is read.
+  std::string why_not;
+  std::unique_ptr<Backend> backend = make_backend(o.backend, why_not);
+  if (!backend) throw UsageError(why_not);
+
+  // --- read and validate -------------------------------------------------------------------------------------
+  auto t = Clock::now();
+  Pslg pslg = o.input_is_node ? read_node(o.input) : read_pslg(o.input);
+  std::vector<std::string> warnings;
+  validate_pslg(pslg, warnings);
+  const double s_read = since(t);
+  warn_all(err, talk, warnings);
+  {
+    std::string text = o.input + ": " + plural(pslg.points.size(), "vertex", "vertices");
+    if (!o.input_is_node)
+      text += ", " + plural(pslg.segments.size(), "segment", "segments") + ", " +
+              plural(pslg.holes.size(), "hole", "holes") + ", " + plural(pslg.regions.size(), "region", "regions");
+    say(out, talk, "input", text);
+  }
+
+  // --- initial triangulation ---------------------------------------------------------------------------------
+  t = Clock::now();
+  TriangulateOptions topt;
+  topt.conforming = o.conforming;
+  topt.convex_hull = o.convex_hull;
+  InitialTriangulation init = triangulate(pslg, topt);
+  const double s_tri = since(t);
+  warn_all(err, talk, init.warnings);
+  Mesh& mesh = init.mesh;
+  const char* kind = o.conforming          ? "conforming Delaunay"
+                     : pslg.segments.empty() ? "Delaunay, convex hull of the vertices"
+                                             : "constrained Delaunay";
+  say(out, talk, "triangulate",
+      plural(mesh.num_triangles(), "triangle", "triangles") + " (" + kind + "), " + format_seconds(s_tri));
+
+  // --- refinement ----------------------------------------------------------------------------------------------
+  const RefineOptions ropt = refine_options(o);
+  RefineReport report;
+  report.stop_message = "no refinement requested";
+  bool bounds_hold = true;
+  double s_refine = 0;
+  if (o.refines()) {
+    t = Clock::now();
+    Progress progress(err, talk, o.verbose >= 2);
+    Refiner refiner(*backend, mesh, ropt);
+    report = refiner.run([&](const IterationStats& it) { return progress(it); });
+    s_refine = since(t);
+    say(out, talk, "refine",
+        backend->name() + " backend, " + describe_stop(report, ropt, bounds_hold) + ", " + format_seconds(s_refine));
+    if (!bounds_hold)
+      say(out, talk, "note", "the mesh so far is written; it does not meet the requested bounds");
+    if (report.exempt_triangles > 0)
+      say(out, talk, "note",
+          plural(report.exempt_triangles, "skinny triangle was", "skinny triangles were") +
+              " left next to small input angles (segments meeting below " + fmt("%g", ropt.shell_angle_deg) +
+              " deg) on purpose: no refinement can remove them");
+    if (report.stop == StopReason::kConverged && report.final.poor > 0)
+      say(out, talk, "note",
+          plural(report.final.poor, "triangle", "triangles") +
+              " still break the bounds: the Steiner points they need are forbidden by -Y/-YY");
+  }
+
+  // --- output --------------------------------------------------------------------------------------------------
+  t = Clock::now();
+  TriangleOutputOptions wopt;
+  wopt.zero_based = o.zero_based;
+  wopt.write_node = !o.no_node;
+  wopt.write_ele = !o.no_ele;
+  wopt.write_poly = (o.pslg || o.convex_hull) && !o.no_poly;  // Triangle writes a .poly for -p and -c only
+  wopt.write_edges = o.edges;
+  wopt.write_neigh = o.neighbours;
+  wopt.region_attributes = o.region_attributes && o.pslg;  // as Triangle: -A needs a PSLG's regions
+  std::vector<std::string> files = write_triangle_files(o.output_base, mesh, pslg, wopt);
+  if (!o.vtu.empty()) {
+    write_vtu(o.vtu, mesh, &pslg);
+    files.push_back(o.vtu);
+  }
+  if (!o.svg.empty()) {
+    write_svg(o.svg, mesh, SvgOptions{});
+    files.push_back(o.svg);
+  }
+  if (!o.png.empty()) {
+    write_png(o.png, mesh, SvgOptions{});
+    files.push_back(o.png);
+  }
+  double s_write = since(t);
+  if (!o.stats.empty()) {
+    write_stats_json(o.stats, mesh, report, ropt, backend->name(), o.input, s_read, s_tri, s_write);
+    files.push_back(o.stats);
+    s_write = since(t);
+  }
+
+  // --- summary -------------------------------------------------------------------------------------------------
+  if (talk) {
+    const QualityStats qs = quality_stats(mesh);
+    say(out, true, "mesh",
+        plural(mesh.num_triangles(), "triangle", "triangles") + ", " +
+            plural(mesh.num_vertices(), "vertex", "vertices") + " (" +
+            plural(mesh.num_steiner(), "Steiner point", "Steiner points") + "), " +
+            plural(count_subsegments(mesh), "subsegment", "subsegments"));
+    std::string q = "min angle " + fmt("%.2f", qs.min_angle_deg) + " deg";
+    if (ropt.quality) q += " (bound " + fmt("%g", ropt.min_angle_deg) + ")";
+    q += ", max angle " + fmt("%.2f", qs.max_angle_deg) + " deg, mean quality " + fmt("%.4f", qs.mean_quality) +
+         ", largest area " + fmt("%.6g", qs.max_area);
+    say(out, true, "quality", q);
+    std::string list;
+    for (const std::string& f : files) list += (list.empty() ? "" : " ") + f;
+    say(out, true, "output", list.empty() ? "(no files: -N -E -P)" : list);
+    say(out, true, "time",
+        "read " + format_seconds(s_read) + ", triangulate " + format_seconds(s_tri) + ", refine " +
+            format_seconds(s_refine) + ", write " + format_seconds(s_write) + ", total " +
+            format_seconds(since(t_start)));
+    if (o.verbose >= 1) {
+      if (o.refines()) {
+        say(out, true, "phases",
+            "classify " + format_seconds(report.seconds_classify) + ", select " +
+                format_seconds(report.seconds_select) + ", insert " + format_seconds(report.seconds_insert) +
+                ", flip " + format_seconds(report.seconds_flip));
+        say(out, true, "census",
+            "before: " + std::to_string(report.initial.poor) + " poor, mean quality " +
+                fmt("%.4f", report.initial.mean_quality) + "; after: " + std::to_string(report.final.poor) +
+                " poor, " + std::to_string(report.final.exempt) + " exempt, mean quality " +
+                fmt("%.4f", report.final.mean_quality));
+      }
+      out << '\n' << format_quality_stats(qs);
+    }
+  }
+
+  // --- check ---------------------------------------------------------------------------------------------------
+  if (!o.check) return 0;
+  CheckOptions copt;
+  copt.pslg = &pslg;
+  copt.expected_area = init.domain_area;
+  // -Y/-YY may leave encroached subsegments (splitting them is forbidden), and with them bad angles.
+  copt.conforming = o.conforming && o.no_boundary_steiner == 0;
+  const bool check_bounds = o.refines() && bounds_hold && o.no_boundary_steiner == 0;
+  if (check_bounds) {
+    if (ropt.quality) {
+      copt.min_angle_deg = ropt.min_angle_deg;
+      copt.small_angle_deg = ropt.shell_angle_deg;
+    }
+    copt.max_area = ropt.max_area;
+    copt.regional_areas = ropt.regional_areas;
+  }
+  const CheckReport cr = check_mesh(mesh, copt);
+  if (!cr.ok) {
+    err << "gdmr: check FAILED: " << plural(cr.num_errors, "problem", "problems") << '\n';
+    for (const std::string& e : cr.errors) err << "  " << e << '\n';
+    if (cr.num_errors > cr.errors.size()) err << "  ... and " << (cr.num_errors - cr.errors.size()) << " more\n";
+    return 3;
+  }
+  std::string verdict = "ok: valid, Delaunay";
+  if (copt.conforming) verdict += " (conforming)";
+  verdict += ", conforms to the input, area " + fmt("%.10g", cr.area) + " as expected";
+  if (copt.min_angle_deg > 0)
+    verdict += ", every angle >= " + fmt("%g", copt.min_angle_deg) + " deg" +
+               (cr.exempt_triangles ? " except " + plural(cr.exempt_triangles, "exempt triangle", "exempt triangles")
+                                    : std::string());
+  if (copt.max_area > 0 || copt.regional_areas) verdict += ", area bounds met";
+  if (o.refines() && !check_bounds) verdict += " (the requested bounds were not checked: refinement stopped early or -Y)";
+  say(out, talk, "check", verdict);
+  return 0;
+}
+
+}  // namespace gdmr

@@ -1,0 +1,17 @@
+// One run of gdmr, start to finish:
+//   read (read_pslg / read_node) -> validate_pslg -> triangulate -> refine (when -q, -a, -D or --mean-quality)
+//   -> write the requested files -> optional check.
+// The summary goes to `out` (stdout) and warnings and progress to `err` (stderr), both silenced by -Q.
+#pragma once
+#include <ostream>
+
+#include "cli_options.h"
+
+namespace gdmr {
+
+// Returns the exit status: 0, or 3 when --check finds the mesh wanting. Errors are thrown and mapped to exit
+// statuses by main(): InputError (bad input file, unwritable output) -> 1, UsageError (including an unavailable
+// backend) -> 2, anything else -> 4.
+int run_job(const CliOptions& o, std::ostream& out, std::ostream& err);
+
+}  // namespace gdmr

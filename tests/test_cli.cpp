@@ -1,0 +1,304 @@
+// The gdmr program end to end: runs the built binary (GDMR_CLI_PATH) on the bundled assets and on broken files
+// in a fresh temporary directory, and checks exit statuses, messages and the files it writes (read back with the
+// engine's own reader, so counts and bounds are verified on what actually landed on disk).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "check/quality_stats.h"
+#include "core/geometry.h"
+#include "io/mesh_reader.h"
+
+namespace gdmr {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kAssets = GDMR_ASSETS_DIR;
+const std::string kData = GDMR_TEST_DATA_DIR;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// Records of a Triangle-style file: whitespace-separated tokens per line, comments and blank lines dropped.
+std::vector<std::vector<std::string>> records(const fs::path& p) {
+  std::vector<std::vector<std::string>> out;
+  std::istringstream in(slurp(p));
+  std::string line;
+  while (std::getline(in, line)) {
+    line = line.substr(0, line.find('#'));
+    std::istringstream ls(line);
+    std::vector<std::string> r;
+    for (std::string tok; ls >> tok;) r.push_back(tok);
+    if (!r.empty()) out.push_back(r);
+  }
+  return out;
+}
+
+// The first number of a file's header line: the item count of .node, .ele, .edge and .neigh files.
+long header_count(const fs::path& p) {
+  const auto r = records(p);
+  return r.empty() ? -1 : std::stol(r[0][0]);
+}
+
+struct CliRun {
+  int status = -1;
+  std::string out, err;
+};
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / ("gdmr_cli_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  // Runs gdmr with `args` (already shell-quoted where needed), capturing stdout and stderr separately.
+  CliRun gdmr(const std::string& args) const {
+    const fs::path o = dir_ / "_stdout", e = dir_ / "_stderr";
+    const std::string cmd =
+        "'" + std::string(GDMR_CLI_PATH) + "' " + args + " >'" + o.string() + "' 2>'" + e.string() + "'";
+    const int rc = std::system(cmd.c_str());
+    CliRun r;
+    r.status = (rc != -1 && WIFEXITED(rc)) ? WEXITSTATUS(rc) : -1;
+    r.out = slurp(o);
+    r.err = slurp(e);
+    fs::remove(o);
+    fs::remove(e);
+    return r;
+  }
+  void write(const std::string& name, const std::string& text) const { std::ofstream(dir_ / name) << text; }
+  fs::path dir_;
+};
+
+std::string q(const std::string& s) { return "'" + s + "'"; }
+
+TEST_F(CliTest, KeyQuality30WritesTriangleFilesThatMeetTheBound) {
+  const CliRun r = gdmr("-pq30 --output " + q(path("key.1")) + " " + q(kAssets + "/key.poly"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");  // no warnings, and a run this short prints no progress lines
+  const Mesh m = read_triangle_mesh(path("key.1.node"), path("key.1.ele"));
+  EXPECT_EQ(header_count(path("key.1.node")), static_cast<long>(m.num_vertices()));
+  EXPECT_EQ(header_count(path("key.1.ele")), static_cast<long>(m.num_triangles()));
+  EXPECT_GT(m.num_vertices(), 55u);  // Steiner points were added to the 55 input vertices
+  EXPECT_GE(quality_stats(m).min_angle_deg, 30.0 - 1e-9);
+  // The .poly lists the subsegments; the summary's counts match the files.
+  const auto poly = records(path("key.1.poly"));
+  ASSERT_GE(poly.size(), 2u);
+  EXPECT_EQ(poly[0][0], "0");  // no vertices in the .poly: they are in the .node
+  EXPECT_NE(r.out.find(std::to_string(m.num_triangles()) + " triangles, " + std::to_string(m.num_vertices()) +
+                       " vertices"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find(poly[1][0] + " subsegments"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("converged"), std::string::npos) << r.out;
+}
+
+TEST_F(CliTest, OutputNamesFollowTriangleIterationNumbers) {
+  fs::copy_file(kAssets + "/key.poly", dir_ / "key.poly");
+  CliRun r = gdmr("-pq30 " + q(path("key.poly")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* ext : {".node", ".ele", ".poly"}) EXPECT_TRUE(fs::exists(path(std::string("key.1") + ext))) << ext;
+  EXPECT_FALSE(fs::exists(path("key.1.edge")));   // only with -e
+  EXPECT_FALSE(fs::exists(path("key.1.neigh")));  // only with -n
+  // Meshing the output again gives iteration 2; the same vertices and subsegments give as many triangles.
+  r = gdmr("-p " + q(path("key.1.poly")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(header_count(path("key.2.ele")), header_count(path("key.1.ele")));
+  EXPECT_EQ(header_count(path("key.2.node")), header_count(path("key.1.node")));
+}
+
+TEST_F(CliTest, PlateWithAllOutputsAndCheck) {
+  const CliRun r = gdmr("-pq30a0.01 --check --output " + q(path("plate.1")) + " --stats " + q(path("plate.json")) +
+                     " --svg " + q(path("plate.svg")) + " --png " + q(path("plate.png")) + " --vtu " +
+                     q(path("plate.vtu")) + " " + q(kAssets + "/plate_with_hole.poly"));
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("check        ok"), std::string::npos) << r.out;
+  const Mesh m = read_triangle_mesh(path("plate.1.node"), path("plate.1.ele"));
+  const QualityStats qs = quality_stats(m);
+  EXPECT_GE(qs.min_angle_deg, 30.0 - 1e-9);
+  EXPECT_LE(qs.max_area, 0.01 * (1 + 1e-9));
+  const std::string n = std::to_string(m.num_triangles());
+  EXPECT_NE(slurp(path("plate.json")).find("\"triangles\": " + n), std::string::npos);
+  EXPECT_NE(slurp(path("plate.vtu")).find("NumberOfCells=\"" + n + "\""), std::string::npos);
+  EXPECT_EQ(slurp(path("plate.svg")).rfind("<svg", 0), 0u);
+  EXPECT_EQ(slurp(path("plate.png")).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+}
+
+TEST_F(CliTest, ZeroBasedEdgesAndNeighbours) {
+  const CliRun r = gdmr("-pzen --output " + q(path("k")) + " " + q(kAssets + "/key.poly"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto node = records(path("k.node")), ele = records(path("k.ele"));
+  const auto edge = records(path("k.edge")), neigh = records(path("k.neigh"));
+  ASSERT_GE(node.size(), 2u);
+  EXPECT_EQ(node[1][0], "0");
+  EXPECT_EQ(ele[1][0], "0");
+  const long t = std::stol(ele[0][0]);
+  EXPECT_EQ(std::stol(neigh[0][0]), t);
+  ASSERT_EQ(static_cast<long>(neigh.size()), t + 1);
+  // Every edge is shared by two triangles except the boundary ones: E = (3T + B) / 2, with B the -1 entries.
+  long boundary = 0;
+  for (size_t i = 1; i < neigh.size(); ++i)
+    for (size_t j = 1; j < neigh[i].size(); ++j) boundary += neigh[i][j] == "-1";
+  EXPECT_EQ(std::stol(edge[0][0]), (3 * t + boundary) / 2);
+  // key.poly has boundary segments only (markers 1 and 2), so the marked edges are exactly the boundary.
+  long marked = 0;
+  for (size_t i = 1; i < edge.size(); ++i) marked += edge[i].size() > 3 && edge[i][3] != "0";
+  EXPECT_EQ(marked, boundary);
+}
+
+TEST_F(CliTest, NodeFileIsTriangulatedOverItsConvexHull) {
+  write("pts.node", "5 2 0 0\n1 0 0\n2 4 0\n3 4 4\n4 0 4\n5 1 2\n");
+  // No suffix and no -p: Triangle reads name.node.
+  CliRun r = gdmr(q(path("pts")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(header_count(path("pts.1.ele")), 2 * 5 - 2 - 4);  // 2n - 2 - (hull vertices)
+  EXPECT_FALSE(fs::exists(path("pts.1.poly")));             // Triangle writes a .poly only for -p or -c
+  r = gdmr("-cq30 --check " + q(path("pts.node")));
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_TRUE(fs::exists(path("pts.1.poly")));
+  EXPECT_GE(quality_stats(read_triangle_mesh(path("pts.1.node"), path("pts.1.ele"))).min_angle_deg, 30.0 - 1e-9);
+}
+
+TEST_F(CliTest, RegionalAttributesAndAreas) {
+  // A square cut by its diagonal: region 1 (below) must have triangles of area <= 0.5, region 2 has no bound.
+  write("two.poly",
+        "4 2 0 0\n1 0 0\n2 10 0\n3 10 10\n4 0 10\n"
+        "5 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 1 3\n"
+        "0\n"
+        "2\n1 8 2 1 0.5\n2 2 8 2\n");
+  const CliRun r = gdmr("-pAaq --check " + q(path("two.poly")));
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const auto ele = records(path("two.1.ele"));
+  ASSERT_EQ(ele[0].size(), 3u);
+  EXPECT_EQ(ele[0][2], "1");  // one attribute per triangle
+  const Mesh m = read_triangle_mesh(path("two.1.node"), path("two.1.ele"));
+  int in_1 = 0, in_2 = 0;
+  for (size_t i = 1; i < ele.size(); ++i) {
+    const uint32_t t = static_cast<uint32_t>(i - 1);
+    const double area = 0.5 * area2(m.points[m.v(t, 0)], m.points[m.v(t, 1)], m.points[m.v(t, 2)]);
+    const double attr = std::stod(ele[i][4]);
+    if (attr == 1) {
+      ++in_1;
+      EXPECT_LE(area, 0.5 * (1 + 1e-9)) << "triangle " << t;
+    } else {
+      EXPECT_EQ(attr, 2) << "triangle " << t;
+      ++in_2;
+    }
+  }
+  EXPECT_GE(in_1, 100);  // 50 / 0.5
+  EXPECT_GT(in_2, 0);
+}
+
+TEST_F(CliTest, BadInputNamesFileAndLine) {
+  const std::string bad = kData + "/bad/not_a_number.node";
+  CliRun r = gdmr(q(bad) + " --output " + q(path("x")));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err.rfind("gdmr: " + bad + ":4: ", 0), 0u) << r.err;
+  EXPECT_EQ(r.out, "");
+  const std::string crossing = kData + "/bad/crossing.poly";
+  r = gdmr("-pq " + q(crossing) + " --output " + q(path("x")));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err.rfind("gdmr: " + crossing + ":9: ", 0), 0u) << r.err;
+  r = gdmr(q(path("missing.poly")));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("missing.poly: cannot open"), std::string::npos) << r.err;
+  // An output that cannot be written is reported the same way.
+  r = gdmr("-p --output " + q(path("no/such/dir/x")) + " " + q(kAssets + "/key.poly"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("no/such/dir/x"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("x.node")));
+}
+
+TEST_F(CliTest, UsageErrorsExitTwo) {
+  const std::string key = q(kAssets + "/key.poly") + " --output " + q(path("k"));
+  struct Case {
+    std::string args, message;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"-pk " + key, "unknown switch -k"},
+           {"-pr " + key, "not supported"},
+           {"--backend vulkan -p " + key, "backend vulkan is not built/available yet"},
+           {"--backend opencl -p " + key, "unknown backend"},
+           {"-pq70 " + key, "below 60 degrees"},
+           {"-pa0 " + key, "greater than zero"},
+           {"-pq3x0 " + key, "unknown switch -x"},
+           {"--frobnicate " + key, "unknown option --frobnicate"},
+           {"--mean-quality " + key, "is not a number"},
+           {"-pq", "no input file"},
+           {key + " " + q(kAssets + "/guitar.poly"), "more than one input file"},
+       }) {
+    const CliRun r = gdmr(c.args);
+    EXPECT_EQ(r.status, 2) << c.args;
+    EXPECT_EQ(r.err.rfind("gdmr: ", 0), 0u) << c.args << ": " << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << ": " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(path("k.node")));  // nothing was written
+}
+
+TEST_F(CliTest, SteinerCapStopsAndStillWrites) {
+  const CliRun r = gdmr("-pq30S10 --check --output " + q(path("k")) + " " + q(kAssets + "/key.poly"));
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("Steiner point cap of 10 reached"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("does not meet the requested bounds"), std::string::npos) << r.out;
+  EXPECT_EQ(header_count(path("k.node")), 55 + 10);
+  EXPECT_GT(header_count(path("k.ele")), 0);
+  EXPECT_TRUE(fs::exists(path("k.poly")));
+}
+
+TEST_F(CliTest, QuietPrintsNothing) {
+  const CliRun r = gdmr("-pq30Q --check --output " + q(path("k")) + " " + q(kData + "/good/repairs.poly"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err, "");
+  EXPECT_TRUE(fs::exists(path("k.ele")));
+}
+
+TEST_F(CliTest, WarningsAndNotesAreReported) {
+  // repairs.poly has a duplicate vertex, a duplicate segment and a vertex on a segment: repaired with warnings.
+  CliRun r = gdmr("-p --output " + q(path("r")) + " " + q(kData + "/good/repairs.poly"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("gdmr: warning: "), std::string::npos) << r.err;
+  // Small input angles: the skinny triangles there are left alone and the summary says so.
+  r = gdmr("-pq25 --check --output " + q(path("s")) + " " + q(kAssets + "/small_angles.poly"));
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("small input angles"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("exempt"), std::string::npos) << r.out;
+}
+
+TEST_F(CliTest, ConformingDelaunayPassesTheConformingCheck) {
+  const CliRun r = gdmr("-pD --check --output " + q(path("d")) + " " + q(kAssets + "/small_angles.poly"));
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("Delaunay (conforming)"), std::string::npos) << r.out;
+}
+
+TEST_F(CliTest, VerboseHelpAndVersion) {
+  CliRun r = gdmr("-pq30V --output " + q(path("k")) + " " + q(kAssets + "/key.poly"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("phases"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("histogram"), std::string::npos) << r.out;
+  r = gdmr("-h");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("usage: gdmr"), std::string::npos);
+  r = gdmr("--version");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.out.rfind("gdmr ", 0), 0u);
+}
+
+}  // namespace
+}  // namespace gdmr
