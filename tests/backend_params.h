@@ -1,0 +1,55 @@
+// The refinement backends the end-to-end suites run on. Every suite that refines is a value-parametrized test over
+// test_backends(), and every backend it uses comes from make_test_backend(), so adding a backend to the list
+// (when its build is enabled and a device is present) runs the whole suite on it with no other change.
+#pragma once
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "check/checker.h"
+#include "refine/backend.h"
+#include "refine/driver.h"
+#include "triangulate/initial_triangulation.h"
+
+namespace gdmr {
+
+// Backends this build can run. Only the serial reference for now; the GPU backends join the list once they exist.
+inline std::vector<std::string> test_backends() { return {"cpu"}; }
+
+// The one place a test creates a backend. An unknown name is a test bug, so it throws rather than skipping.
+inline std::unique_ptr<Backend> make_test_backend(const std::string& name) {
+  if (name == "cpu") return make_cpu_backend();
+  throw std::invalid_argument("make_test_backend: unknown backend \"" + name + "\"");
+}
+
+// gtest names the instantiations after the backend ("Assets/RefineAssets.Quality/cpu_airfoil").
+inline std::string backend_param_name(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
+
+// Refines `mesh` in place on the named backend and returns the report (the backend lives only for this call:
+// Refiner::run fetches the result into `mesh` before returning).
+inline RefineReport refine_on(const std::string& backend_name, Mesh& mesh, const RefineOptions& opt) {
+  std::unique_ptr<Backend> backend = make_test_backend(backend_name);
+  Refiner refiner(*backend, mesh, opt);
+  return refiner.run();
+}
+
+// What a converged refinement must satisfy, for the checker: the input's segments and holes respected, the area of
+// the domain kept, Delaunay (conforming too: at convergence no subsegment is encroached, so every one of them is
+// locally Delaunay), and the angle and area bounds asked for (small-input-angle exemptions allowed, counted).
+inline CheckOptions converged_checks(const Pslg& pslg, const InitialTriangulation& init, const RefineOptions& opt) {
+  CheckOptions c;
+  c.pslg = &pslg;
+  c.delaunay = true;
+  c.conforming = opt.no_boundary_steiner == 0;
+  c.expected_area = init.domain_area;
+  if (opt.quality) c.min_angle_deg = opt.min_angle_deg;
+  c.small_angle_deg = opt.shell_angle_deg;
+  c.max_area = opt.max_area;
+  c.regional_areas = opt.regional_areas;
+  return c;
+}
+
+}  // namespace gdmr
