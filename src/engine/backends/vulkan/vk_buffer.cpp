@@ -93,6 +93,10 @@ void transfer_to_host_barrier(VkCommandBuffer cmd) {
                        nullptr);
 }
 
+void require_valid(const VkBufferBox& b, const char* what) {
+  if (!b.valid()) throw std::logic_error(std::string(what) + " on an empty VkBufferBox");
+}
+
 constexpr VkDeviceSize round16(VkDeviceSize n) { return std::max<VkDeviceSize>(16, (n + 15) & ~VkDeviceSize(15)); }
 
 }  // namespace
@@ -182,6 +186,7 @@ void VkBufferBox::release() {
 }
 
 void VkBufferBox::upload_bytes(const void* src, VkDeviceSize bytes, VkDeviceSize offset) {
+  require_valid(*this, "upload");
   if (offset > size_ || bytes > size_ - offset)
     throw std::out_of_range("upload of " + std::to_string(bytes) + " bytes at " + std::to_string(offset) +
                             " overruns buffer " + name_ + " (" + std::to_string(size_) + " bytes)");
@@ -202,6 +207,7 @@ void VkBufferBox::upload_bytes(const void* src, VkDeviceSize bytes, VkDeviceSize
 }
 
 void VkBufferBox::download_bytes(void* dst, VkDeviceSize bytes, VkDeviceSize offset) const {
+  require_valid(*this, "download");
   if (offset > size_ || bytes > size_ - offset)
     throw std::out_of_range("download of " + std::to_string(bytes) + " bytes at " + std::to_string(offset) +
                             " overruns buffer " + name_ + " (" + std::to_string(size_) + " bytes)");
@@ -222,6 +228,7 @@ void VkBufferBox::download_bytes(void* dst, VkDeviceSize bytes, VkDeviceSize off
 }
 
 void VkBufferBox::fill(uint32_t value) {
+  require_valid(*this, "fill");
   ctx_->submit_and_wait([&](VkCommandBuffer cmd) {
     full_barrier(cmd);
     vkCmdFillBuffer(cmd, buffer_, 0, VK_WHOLE_SIZE, value);
@@ -230,6 +237,7 @@ void VkBufferBox::fill(uint32_t value) {
 }
 
 void VkBufferBox::grow(VkDeviceSize new_bytes) {
+  require_valid(*this, "grow");
   if (new_bytes <= size_) return;
   VkBufferBox bigger(*ctx_, new_bytes, name_);  // throws GpuMemoryError, leaving this buffer intact
   ctx_->submit_and_wait([&](VkCommandBuffer cmd) {

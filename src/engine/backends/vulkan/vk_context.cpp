@@ -206,8 +206,12 @@ std::vector<VkDeviceInfo> VkContext::list_devices() {
   } catch (const VulkanError&) {
     return out;
   }
-  const std::vector<VkPhysicalDevice> devs = enumerate(inst.instance);
-  for (size_t i = 0; i < devs.size(); ++i) out.push_back(describe(devs[i], static_cast<int>(i)));
+  try {
+    const std::vector<VkPhysicalDevice> devs = enumerate(inst.instance);
+    for (size_t i = 0; i < devs.size(); ++i) out.push_back(describe(devs[i], static_cast<int>(i)));
+  } catch (const VulkanError&) {
+    // a driver that fails enumeration lists as nothing, like no driver at all
+  }
   vkDestroyInstance(inst.instance, nullptr);
   return out;
 }
