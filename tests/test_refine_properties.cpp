@@ -151,6 +151,42 @@ TEST_P(RefineProperties, RefiningAConvergedMeshAddsNothing) {
   }
 }
 
+// Multiplying every coordinate by a power of two is exact, and so is every step of refinement on the scaled input
+// (products, quotients and roots scale exactly, the predicates are exact, power-of-two shells stay powers of two):
+// the refined mesh must be the same mesh, scaled. Any difference means some decision depends on an absolute
+// magnitude (a fixed epsilon, a squared-length product that under- or overflows).
+TEST_P(RefineProperties, PowerOfTwoScalingCommutes) {
+  for (const char* name : {"key", "small_angles", "lake_superior_coarse"}) {
+    const Pslg p = load_asset(name);
+    RefineOptions o;
+    o.quality = true;
+    o.min_angle_deg = 30;
+    InitialTriangulation ref = triangulate(p, {});
+    const double area0 = ref.domain_area / 2000;
+    o.max_area = area0;
+    refine_on(backend(), ref.mesh, o);
+    for (int e : {-150, -40, -12, 12, 40, 150}) {
+      SCOPED_TRACE(std::string(name) + " scaled by 2^" + std::to_string(e));
+      Pslg q = p;
+      for (Vec2& v : q.points) v = {std::ldexp(v.x, e), std::ldexp(v.y, e)};
+      for (Hole& h : q.holes) h.p = {std::ldexp(h.p.x, e), std::ldexp(h.p.y, e)};
+      InitialTriangulation init = triangulate(q, {});
+      o.max_area = std::ldexp(area0, 2 * e);
+      refine_on(backend(), init.mesh, o);
+      const Mesh& m = init.mesh;
+      ASSERT_EQ(m.num_vertices(), ref.mesh.num_vertices());
+      EXPECT_EQ(m.tri_v, ref.mesh.tri_v);
+      EXPECT_EQ(m.tri_n, ref.mesh.tri_n);
+      EXPECT_EQ(m.tri_seg, ref.mesh.tri_seg);
+      EXPECT_EQ(m.vert_kind, ref.mesh.vert_kind);
+      uint32_t moved = 0;
+      for (uint32_t v = 0; v < m.num_vertices(); ++v)
+        moved += !(m.points[v] == Vec2{std::ldexp(ref.mesh.points[v].x, e), std::ldexp(ref.mesh.points[v].y, e)});
+      EXPECT_EQ(moved, 0u);
+    }
+  }
+}
+
 // --- stop criteria --------------------------------------------------------------------------------------------
 
 // -S: exactly `cap` Steiner points, then stop; the mesh is still a valid CDT of the domain.
@@ -248,6 +284,43 @@ TEST_P(RefineProperties, NoShellsOnWideAngleInputs) {
       EXPECT_TRUE(c.ok) << c.summary();
       EXPECT_EQ(c.exempt_triangles, 0u);
     }
+  }
+}
+
+// Per-region area bounds (-a without a number): a square cut in two by an interior segment, the left half limited
+// to 1e-3 and the right to 1e-2, together with a global bound that is tighter than the right half's.
+TEST_P(RefineProperties, RegionalAreaBounds) {
+  Pslg p;
+  p.points = {{0, 0}, {0.5, 0}, {1, 0}, {1, 1}, {0.5, 1}, {0, 1}};
+  p.point_markers.assign(6, 1);
+  p.segments = {{0, 1, 1}, {1, 2, 1}, {2, 3, 1}, {3, 4, 1}, {4, 5, 1}, {5, 0, 1}, {1, 4, 0}};
+  p.regions = {{{0.25, 0.5}, 1, 1e-3}, {{0.75, 0.5}, 2, 1e-2}};
+  p.has_segments_section = true;
+  for (double global : {-1.0, 4e-3}) {
+    SCOPED_TRACE("global bound " + std::to_string(global));
+    InitialTriangulation init = triangulate(p, {});
+    RefineOptions o;
+    o.quality = true;
+    o.min_angle_deg = 25;
+    o.regional_areas = true;
+    o.max_area = global;
+    const RefineReport r = refine_on(backend(), init.mesh, o);
+    EXPECT_EQ(r.stop, StopReason::kConverged);
+    const CheckReport c = check_mesh(init.mesh, converged_checks(p, init, o));
+    EXPECT_TRUE(c.ok) << c.summary();
+    // Each half holds triangles of its own region only, and the looser half really is coarser.
+    double left_max = 0, right_max = 0;
+    for (uint32_t t = 0; t < init.mesh.num_triangles(); ++t) {
+      const Mesh& m = init.mesh;
+      const Vec2 a = m.points[m.v(t, 0)], b = m.points[m.v(t, 1)], cc = m.points[m.v(t, 2)];
+      const bool left = (a.x + b.x + cc.x) / 3 < 0.5;
+      ASSERT_LT(m.tri_region[t], m.regions.size());
+      EXPECT_EQ(m.regions[m.tri_region[t]].attribute, left ? 1 : 2) << "triangle " << t;
+      (left ? left_max : right_max) = std::max(left ? left_max : right_max, 0.5 * area2(a, b, cc));
+    }
+    EXPECT_LE(left_max, 1e-3 * (1 + 1e-12));
+    EXPECT_LE(right_max, (global > 0 ? global : 1e-2) * (1 + 1e-12));
+    EXPECT_GT(right_max, 1e-3);
   }
 }
 
