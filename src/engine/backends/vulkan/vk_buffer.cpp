@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <initializer_list>
 #include <stdexcept>
 #include <utility>
 
@@ -32,8 +33,14 @@ struct Allocation {
 
 // One buffer with its own dedicated allocation. A handful of big mesh arrays is the whole workload, far below
 // maxMemoryAllocationCount, so no sub-allocator.
-Allocation allocate(VkContext& ctx, VkDeviceSize bytes, VkBufferUsageFlags usage, VkMemoryPropertyFlags required,
-                    VkMemoryPropertyFlags preferred, bool device_address, const std::string& name) {
+// Memory type choice: the first of `wants` that some allowed type satisfies (each a required set of flags,
+// tried with `preferred` first).
+struct MemoryWant {
+  VkMemoryPropertyFlags required, preferred;
+};
+
+Allocation allocate(VkContext& ctx, VkDeviceSize bytes, VkBufferUsageFlags usage, std::initializer_list<MemoryWant> wants,
+                    bool device_address, const std::string& name) {
   if (ctx.max_allocation_bytes() && bytes > ctx.max_allocation_bytes())
     out_of_memory(VK_ERROR_OUT_OF_DEVICE_MEMORY, bytes, name,
                   "the device's largest allocation is " + mib(ctx.max_allocation_bytes()) + " MiB");
@@ -48,8 +55,9 @@ Allocation allocate(VkContext& ctx, VkDeviceSize bytes, VkBufferUsageFlags usage
 
   VkMemoryRequirements req;
   vkGetBufferMemoryRequirements(ctx.device(), a.buffer, &req);
-  a.type = ctx.find_memory_type(req.memoryTypeBits, required, preferred);
-  if (a.type == UINT32_MAX) a.type = ctx.find_memory_type(req.memoryTypeBits, 0, preferred);
+  a.type = UINT32_MAX;
+  for (const MemoryWant& w : wants)
+    if (a.type == UINT32_MAX) a.type = ctx.find_memory_type(req.memoryTypeBits, w.required, w.preferred);
   if (a.type == UINT32_MAX) {
     vkDestroyBuffer(ctx.device(), a.buffer, nullptr);
     throw VulkanError("no memory type fits buffer " + name);
@@ -106,9 +114,10 @@ constexpr VkDeviceSize round16(VkDeviceSize n) { return std::max<VkDeviceSize>(1
 StagingBuffer::StagingBuffer(VkContext& ctx, VkDeviceSize bytes) : ctx_(ctx), size_(round16(bytes)) {
   // Cached memory makes downloads fast on discrete GPUs; coherent saves the flush/invalidate calls.
   const VkMemoryPropertyFlags host = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
-  Allocation a = allocate(ctx, size_, VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, host,
-                          VK_MEMORY_PROPERTY_HOST_COHERENT_BIT | VK_MEMORY_PROPERTY_HOST_CACHED_BIT, false,
-                          "the staging buffer");
+  const VkMemoryPropertyFlags coherent = host | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+  Allocation a = allocate(ctx, size_, VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                          {{coherent, VK_MEMORY_PROPERTY_HOST_CACHED_BIT}, {host, VK_MEMORY_PROPERTY_HOST_CACHED_BIT}},
+                          false, "the staging buffer");
   buffer_ = a.buffer;
   memory_ = a.memory;
   coherent_ = ctx.memory_properties().memoryTypes[a.type].propertyFlags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
@@ -146,7 +155,7 @@ VkBufferBox::VkBufferBox(VkContext& ctx, VkDeviceSize bytes, std::string name)
                                    VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT |
                                    VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT |
                                    VK_BUFFER_USAGE_INDEX_BUFFER_BIT;
-  Allocation a = allocate(ctx, size_, usage, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0, true, name_);
+  Allocation a = allocate(ctx, size_, usage, {{VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0}, {0, 0}}, true, name_);
   buffer_ = a.buffer;
   memory_ = a.memory;
   VkBufferDeviceAddressInfo info{VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO, nullptr, buffer_};
