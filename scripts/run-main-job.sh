@@ -14,8 +14,9 @@ cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"${GDMR_JOBS:-$(nproc)}"
 
 mkdir -p out
-# The cpu backend is the serial reference; see docs/CLI.md for the backends.
-build/src/cli/gdmr -pq30a0.08 --backend cpu --check \
+# The Vulkan compute backend, on whatever Vulkan device the machine has (lavapipe on a machine without a GPU);
+# --backend cpu is the serial reference. See docs/CLI.md for the backends.
+build/src/cli/gdmr -pq30a0.08 --backend vulkan --check \
   --output out/lake_superior.1 --png out/lake_superior.png --stats out/lake_superior.json \
   assets/lake_superior.poly
 

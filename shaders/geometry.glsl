@@ -26,7 +26,11 @@ Shape tri_shape(dvec2 a, dvec2 b, dvec2 c) {
   return s;
 }
 double shortest2(Shape s) { return min(s.l0, min(s.l1, s.l2)); }
-double radius_edge2(Shape s) { return s.l0 * s.l1 * s.l2 / (16.0LF * s.area * s.area * shortest2(s)); }
+/* (R / shortest edge)^2 from dimensionless factors, as core/geometry.h (no overflow far from unit scale). */
+double radius_edge2(Shape s) {
+  double a4 = 4.0LF * s.area;
+  return (s.l0 / a4) * (s.l1 / a4) * (s.l2 / shortest2(s));
+}
 double quality(Shape s) { return 6.928203230275509LF * s.area / (s.l0 + s.l1 + s.l2); }
 
 /* Is p strictly inside the diametral circle of (a, b)? */

@@ -39,9 +39,13 @@ bool exempt_small_angle(uint t, Shape sh) {
   if (s1 >= pc.num_segments || s2 >= pc.num_segments || s1 == s2) return false;
   uint a1 = g_segments.v[3u * s1], b1 = g_segments.v[3u * s1 + 1u];
   uint a2 = g_segments.v[3u * s2], b2 = g_segments.v[3u * s2 + 1u];
-  if ((a1 == a2 || a1 == b2) && small_end(s1, a1) && small_end(s2, a1)) return true;
-  if ((b1 == a2 || b1 == b2) && small_end(s1, b1) && small_end(s2, b1)) return true;
-  return false;
+  uint v = GDMR_NONE;
+  if ((a1 == a2 || a1 == b2) && small_end(s1, a1) && small_end(s2, a1)) v = a1;
+  else if ((b1 == a2 || b1 == b2) && small_end(s1, b1) && small_end(s2, b1)) v = b1;
+  if (v == GDMR_NONE) return false;
+  /* only a pair on one concentric shell around v (kShellTolerance in refine/segment_rules.h) */
+  double d1 = sqrt(dist2(P(p), P(v))), d2 = sqrt(dist2(P(q), P(v)));
+  return abs(d1 - d2) <= 1e-6LF * max(d1, d2);
 }
 
 /* May subsegment edge e be split (the -Y / -YY switches)? */

@@ -233,7 +233,8 @@ TEST_F(CliTest, UsageErrorsExitTwo) {
   for (const Case& c : std::vector<Case>{
            {"-pk " + key, "unknown switch -k"},
            {"-pr " + key, "not supported"},
-           {"--backend vulkan -p " + key, "backend vulkan is not built/available yet"},
+           {"--backend metal -p " + key, "unknown backend 'metal'"},
+           {"--backend vulkan --device 99 -p " + key, "vulkan: "},
            {"--backend opencl -p " + key, "unknown backend"},
            {"-pq70 " + key, "below 60 degrees"},
            {"-pa0 " + key, "greater than zero"},

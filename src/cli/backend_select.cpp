@@ -1,37 +1,107 @@
 #include "backend_select.h"
 
-namespace gdmr {
+#include <cstdio>
 
-namespace {
-// What "auto" tries, fastest first. A GPU backend whose factory finds no usable device returns nullptr and auto
-// moves on, so the CPU reference is always the last resort.
-const std::vector<std::string> kAutoOrder = {"cpu"};
-}  // namespace
+#ifdef GDMR_HAVE_VULKAN
+#include "backends/vulkan/vk_backend.h"
+#include "backends/vulkan/vk_context.h"
+#endif
+#ifdef GDMR_HAVE_CUDA
+#include "backends/cuda/cuda_backend.h"
+#endif
+
+namespace gdmr {
 
 const std::vector<std::string>& backend_names() {
   static const std::vector<std::string> names = {"cpu", "vulkan", "cuda", "auto"};
   return names;
 }
 
-std::unique_ptr<Backend> make_backend(const std::string& name, std::string& why_not) {
-  why_not.clear();
-  if (name == "cpu") return make_cpu_backend();
-  if (name == "vulkan" || name == "cuda") {
-    why_not = "backend " + name + " is not built/available yet (use --backend cpu)";
-    return nullptr;
-  }
-  if (name == "auto") {
-    std::string reasons;
-    for (const std::string& candidate : kAutoOrder) {
-      std::string why;
-      if (auto b = make_backend(candidate, why)) return b;
-      reasons += (reasons.empty() ? "" : "; ") + why;
+namespace {
+
+std::unique_ptr<Backend> make_vulkan(const BackendRequest& req, bool hardware_only, std::string& why_not) {
+#ifdef GDMR_HAVE_VULKAN
+  try {
+    VulkanBackendOptions vo;
+    vo.device_index = req.device;
+    vo.profile = req.profile;
+    std::unique_ptr<VulkanBackendApi> b = make_vulkan_backend(vo);
+    if (hardware_only && b->context().is_cpu()) {
+      why_not = "vulkan: only a CPU implementation (" + b->context().device_name() + ")";
+      return nullptr;
     }
-    why_not = "no backend is available: " + reasons;
+    return b;
+  } catch (const std::exception& e) {
+    why_not = std::string("vulkan: ") + e.what();
     return nullptr;
   }
-  why_not = "unknown backend '" + name + "' (choose cpu, vulkan, cuda or auto)";
+#else
+  why_not = "vulkan: this gdmr was built without the Vulkan backend (GDMR_WITH_VULKAN=OFF)";
   return nullptr;
+#endif
+}
+
+std::unique_ptr<Backend> make_cuda(const BackendRequest& req, std::string& why_not) {
+#ifdef GDMR_HAVE_CUDA
+  try {
+    return make_cuda_backend(req.device);
+  } catch (const std::exception& e) {
+    why_not = std::string("cuda: ") + e.what();
+    return nullptr;
+  }
+#else
+  why_not = "cuda: this gdmr was built without the CUDA backend (no CUDA compiler, or GDMR_WITH_CUDA=OFF)";
+  return nullptr;
+#endif
+}
+
+}  // namespace
+
+std::unique_ptr<Backend> make_backend(const BackendRequest& req, std::string& why_not) {
+  why_not.clear();
+  if (req.name == "cpu") return make_cpu_backend();
+  if (req.name == "vulkan") return make_vulkan(req, false, why_not);
+  if (req.name == "cuda") return make_cuda(req, why_not);
+  if (req.name == "auto") {
+    std::string a, b;
+    if (auto v = make_vulkan(req, true, a)) return v;
+    if (auto c = make_cuda(req, b)) return c;
+    return make_cpu_backend();
+  }
+  why_not = "unknown backend '" + req.name + "' (choose cpu, vulkan, cuda or auto)";
+  return nullptr;
+}
+
+std::string backend_profile_text(const Backend& b) {
+  std::string out;
+#ifdef GDMR_HAVE_VULKAN
+  if (auto* v = dynamic_cast<const VulkanBackendApi*>(&b)) {
+    char line[160];
+    for (const PassProfile& p : v->profile()) {
+      std::snprintf(line, sizeof line, "  %-20s %10.3f ms  %8llu dispatches\n", p.name.c_str(), p.ms,
+                    static_cast<unsigned long long>(p.dispatches));
+      out += line;
+    }
+    std::snprintf(line, sizeof line, "  device memory held: %.1f MiB\n", v->device_bytes() / 1048576.0);
+    out += line;
+  }
+#endif
+  return out;
+}
+
+std::string list_devices_text() {
+#ifdef GDMR_HAVE_VULKAN
+  std::string out;
+  const auto devs = VkContext::list_devices();
+  if (devs.empty()) return "no Vulkan loader or driver found\n";
+  for (const VkDeviceInfo& d : devs) {
+    out += std::to_string(d.index) + ": " + d.name + " (" + device_type_name(d.type) + ", " +
+           std::to_string(d.device_local_bytes >> 20) + " MiB)" + (d.suitable ? "" : "  unusable: lacks " + d.missing) + "\n";
+  }
+  return out;
+#else
+  return "this gdmr was built without the Vulkan backend\n";
+#endif
 }
 
 }  // namespace gdmr

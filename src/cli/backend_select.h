@@ -1,5 +1,4 @@
-// Which refinement backend --backend names. One place to extend when a GPU backend lands: add its factory to
-// make_backend() in backend_select.cpp (and its name to kAutoOrder there).
+// Which refinement backend --backend names, and the one place a backend is created for the CLI.
 #pragma once
 #include <memory>
 #include <string>
@@ -9,11 +8,24 @@
 
 namespace gdmr {
 
-// The names --backend accepts ("auto" picks the first available of backend_preference()).
+struct BackendRequest {
+  std::string name = "auto";  // cpu, vulkan, cuda or auto
+  int device = -1;            // --device N (Vulkan: index in `gdmr --list-devices`; CUDA: device ordinal)
+  bool profile = false;       // --profile: GPU timestamps per pass
+};
+
+// The names --backend accepts.
 const std::vector<std::string>& backend_names();
 
-// Creates the backend called `name`. Returns nullptr when it cannot be had, with the reason in why_not
-// (e.g. "backend vulkan is not built/available yet"); an unknown name also gives nullptr and a reason.
-std::unique_ptr<Backend> make_backend(const std::string& name, std::string& why_not);
+// Creates the requested backend. "auto" takes a hardware GPU through Vulkan when there is one, else CUDA, else the
+// serial CPU reference (a CPU Vulkan implementation such as lavapipe is skipped by auto, but used when asked for
+// by name). Returns nullptr with the reason in why_not when the named backend cannot be had.
+std::unique_ptr<Backend> make_backend(const BackendRequest& req, std::string& why_not);
+
+// Per-pass GPU times of a backend that records them (empty otherwise), as "name ms dispatches" lines.
+std::string backend_profile_text(const Backend& b);
+
+// `gdmr --list-devices`: every Vulkan device with whether gdmr can use it.
+std::string list_devices_text();
 
 }  // namespace gdmr

@@ -209,6 +209,14 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
       };
       if (name == "backend") {
         o.backend = needs_value();
+      } else if (name == "device") {
+        o.device = static_cast<int>(to_count(needs_value(), "--device"));
+      } else if (name == "profile") {
+        no_value();
+        o.profile = true;
+      } else if (name == "list-devices") {
+        no_value();
+        o.list_devices = true;
       } else if (name == "output") {
         output = needs_value();
         if (output.empty()) throw UsageError("--output needs a non-empty base name");
@@ -250,7 +258,7 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
       inputs.push_back(a);
     }
   }
-  if (o.help || o.version) return o;
+  if (o.help || o.version || o.list_devices) return o;
   if (inputs.empty()) throw UsageError("no input file given (gdmr -h shows how to call it)");
   if (inputs.size() > 1) throw UsageError("more than one input file given: '" + inputs[0] + "' and '" + inputs[1] + "'");
   resolve_names(inputs[0], output, o);
@@ -283,7 +291,11 @@ Triangle switches (may be concatenated, numbers follow their letter: -pq30a0.08)
   -Q / -V    quiet / verbose (quality statistics, phase timings; -VV every iteration)
   -h         this help
 Long options:
-  --backend cpu|vulkan|cuda|auto   refinement backend (default auto)
+  --backend cpu|vulkan|cuda|auto   refinement backend (default auto: a hardware GPU through Vulkan, else CUDA,
+                      else the serial CPU reference)
+  --device N          GPU to use (Vulkan: index from --list-devices, or env GDMR_VK_DEVICE; CUDA: ordinal)
+  --list-devices      list the Vulkan devices and exit
+  --profile           print GPU time per pass (Vulkan)
   --output BASE       write BASE.node, BASE.ele, ... (default: input name with its iteration number + 1)
   --vtu FILE          also write a VTK .vtu file
   --svg FILE          also write an SVG picture (triangles coloured by smallest angle)

@@ -42,6 +42,9 @@ struct CliOptions {
 
   // --- long options ----------------------------------------------------------------------------------------
   std::string backend = "auto";
+  int device = -1;                // --device N
+  bool profile = false;           // --profile
+  bool list_devices = false;      // --list-devices
   std::string vtu, svg, png, stats;
   bool concentric_shells = true;  // --no-shells clears it
   double mean_quality = -1;       // --mean-quality

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli_options.h"
+#include "backend_select.h"
 #include "run_job.h"
 #include "core/error.h"
 
@@ -20,6 +21,10 @@ int main(int argc, char** argv) {
     }
     if (o.version) {
       std::cout << version_text();
+      return 0;
+    }
+    if (o.list_devices) {
+      std::cout << list_devices_text();
       return 0;
     }
     const int status = run_job(o, std::cout, std::cerr);

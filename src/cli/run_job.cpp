@@ -110,7 +110,11 @@ int run_job(const CliOptions& o, std::ostream& out, std::ostream& err) {
 
   // The backend first: a wrong --backend should fail before the input is read.
   std::string why_not;
-  std::unique_ptr<Backend> backend = make_backend(o.backend, why_not);
+  BackendRequest req;
+  req.name = o.backend;
+  req.device = o.device;
+  req.profile = o.profile;
+  std::unique_ptr<Backend> backend = make_backend(req, why_not);
   if (!backend) throw UsageError(why_not);
 
   // --- read and validate -------------------------------------------------------------------------------------
@@ -234,6 +238,7 @@ int run_job(const CliOptions& o, std::ostream& out, std::ostream& err) {
       }
       out << '\n' << format_quality_stats(qs);
     }
+    if (o.profile) out << "GPU time per pass (" << backend->name() << "):\n" << backend_profile_text(*backend);
   }
 
   // --- check ---------------------------------------------------------------------------------------------------

@@ -33,11 +33,13 @@ struct TriangleShape {
   double shortest2() const { return std::min({l2[0], l2[1], l2[2]}); }
   double longest2() const { return std::max({l2[0], l2[1], l2[2]}); }
   // Circumradius squared: R = abc / (4 A).
-  double circumradius2() const { return l2[0] * l2[1] * l2[2] / (16.0 * area * area); }
-  // Radius-edge ratio squared (R / shortest edge)^2; 1/(2 sin theta_min) for the ratio itself.
+  double circumradius2() const { return (l2[0] / (4.0 * area)) * (l2[1] / (4.0 * area)) * l2[2]; }
+  // Radius-edge ratio squared (R / shortest edge)^2 = l0 l1 l2 / (16 A^2 s); 1/(2 sin theta_min) for the ratio
+  // itself. Formed from three dimensionless factors so it neither overflows nor underflows for coordinates far
+  // from 1 (a product of three squared lengths does beyond about 1e+-51).
   double radius_edge2() const {
-    const double s = shortest2();
-    return l2[0] * l2[1] * l2[2] / (16.0 * area * area * s);
+    const double a4 = 4.0 * area;
+    return (l2[0] / a4) * (l2[1] / a4) * (l2[2] / shortest2());
   }
   // Shape quality in [0, 1]: 4 sqrt(3) A / (l0^2 + l1^2 + l2^2); 1 for equilateral, 0 for degenerate.
   double quality() const { return 6.928203230275509 * area / (l2[0] + l2[1] + l2[2]); }

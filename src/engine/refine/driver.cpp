@@ -78,7 +78,7 @@ bool Refiner::step() {
   bool capped = false;
   if (opt_.max_steiner >= 0) {
     const int64_t room = opt_.max_steiner - static_cast<int64_t>(backend_.num_vertices() - initial_vertices_);
-    if (static_cast<int64_t>(winners_.size()) >= room) {
+    if (static_cast<int64_t>(winners_.size()) > room) {
       winners_.resize(static_cast<size_t>(std::max<int64_t>(room, 0)));
       capped = true;
     }

@@ -88,8 +88,13 @@ bool exempt_small_angle(const Mesh& m, const std::vector<uint32_t>& flags, uint3
   const uint32_t s1 = m.vert_kind[p], s2 = m.vert_kind[q];
   if (s1 >= m.segments.size() || s2 >= m.segments.size() || s1 == s2) return false;
   const Segment &g1 = m.segments[s1], &g2 = m.segments[s2];
-  for (uint32_t v : {g1.a, g1.b})
-    if ((v == g2.a || v == g2.b) && small_end(m, flags, s1, v) && small_end(m, flags, s2, v)) return true;
+  for (uint32_t v : {g1.a, g1.b}) {
+    if (!((v == g2.a || v == g2.b) && small_end(m, flags, s1, v) && small_end(m, flags, s2, v))) continue;
+    // Only a pair on one concentric shell around v (equidistant from it, as shell splits leave them) makes the
+    // triangle unfixable; anything else can still be improved.
+    const double d1 = std::sqrt(dist2(m.points[p], m.points[v])), d2 = std::sqrt(dist2(m.points[q], m.points[v]));
+    return std::fabs(d1 - d2) <= kShellTolerance * std::max(d1, d2);
+  }
   return false;
 }
 

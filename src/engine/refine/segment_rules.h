@@ -26,8 +26,9 @@ double pow2_nearest(double x);
 Vec2 split_point(const Mesh& m, const std::vector<uint32_t>& flags, bool shells, uint32_t a, uint32_t b, uint32_t s);
 
 // True when the triangle's shortest edge joins two points lying on different segments that meet at a shared input
-// vertex with a small angle: such a triangle cannot be improved (splitting it only makes a smaller copy), so
-// refinement leaves it, as Triangle does.
+// vertex with a small angle, at the same distance from that vertex (on one concentric shell): such a triangle
+// cannot be improved (splitting it only makes a smaller copy), so refinement leaves it, as Triangle does.
+inline constexpr double kShellTolerance = 1e-6;  // relative: shell points are exact up to rounding
 bool exempt_small_angle(const Mesh& m, const std::vector<uint32_t>& flags, uint32_t t);
 
 }  // namespace gdmr
