@@ -2,7 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 /* Pass 4b: an edge that holds the claims of both its triangles flips: diagonal (a, b) becomes (c, d), the same
  * rewrite as src/engine/backends/cpu/mesh_ops.cpp flip_edge. Outer edges are linked by flip_link.comp.
- * Duplicate queue entries of one edge: the first to stamp the triangle flips, the others stand down. */
+ * Duplicate queue entries of one edge: the first to stamp the edge flips, the others stand down. */
 #include "mesh.glsl"
 #include "topology.glsl"
 
@@ -14,14 +14,23 @@ void main() {
   if (k >= pc.n) return;
   uint key = g_work_flag.v[k];
   if (key == GDMR_NONE) return;
-  uint u_ref = e_twin(key);
-  uint t = e_tri(key), u = e_tri(u_ref);
+  uint t = e_tri(key);
   uint64_t want = (uint64_t(pc.epoch) << 32) | uint64_t(~key);
-  if (g_flip_claim.v[t] != want || g_flip_claim.v[u] != want ||
-      atomicExchange(g_tri_mark.v[t], pc.epoch) == pc.epoch) {
+  /* Until t is known to be held by this key, and this entry is the one copy of the key that goes on (the queue may
+   * hold an edge twice), another invocation may be rewriting t: its neighbour slots may hold anything, even
+   * GDMR_NONE, so the twin is read only after both tests. The copy test stamps g_edge_claim, not g_tri_mark: a
+   * triangle stamped in g_tri_mark must really be rewritten (the link pass trusts its g_forward entries). */
+  if (g_flip_claim.v[t] != want || atomicExchange(g_edge_claim.v[key], pc.epoch) == pc.epoch) {
     g_work_flag.v[k] = GDMR_NONE;
     return;
   }
+  uint u_ref = e_twin(key);
+  uint u = e_tri(u_ref);
+  if (g_flip_claim.v[u] != want) {
+    g_work_flag.v[k] = GDMR_NONE;
+    return;
+  }
+  g_tri_mark.v[t] = pc.epoch;
   g_tri_mark.v[u] = pc.epoch;
   uint i = e_idx(key), j = e_idx(u_ref);
   Tri o = read_rotated(t, i);  /* (a, b, c) */

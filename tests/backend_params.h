@@ -13,17 +13,55 @@
 #include "refine/backend.h"
 #include "refine/driver.h"
 #include "triangulate/initial_triangulation.h"
+#ifdef GDMR_HAVE_VULKAN
+#include "vk_test_support.h"
+#endif
 
 namespace gdmr {
 
-// Backends this build can run. Only the serial reference for now; the GPU backends join the list once they exist.
-inline std::vector<std::string> test_backends() { return {"cpu"}; }
+// Backends this build can run: the serial reference, and each GPU backend that is built (its tests skip, with the
+// reason, on a machine without its device).
+inline std::vector<std::string> test_backends() {
+  std::vector<std::string> b = {"cpu"};
+#ifdef GDMR_HAVE_VULKAN
+  b.push_back("vulkan");
+#endif
+  return b;
+}
 
-// The one place a test creates a backend. An unknown name is a test bug, so it throws rather than skipping.
-inline std::unique_ptr<Backend> make_test_backend(const std::string& name) {
-  if (name == "cpu") return make_cpu_backend();
+// A backend that is not ours to delete: the shared GPU backend is reused across tests (creating its pipelines
+// costs seconds on lavapipe); Backend::load() resets it for every run.
+struct BackendHandle {
+  Backend* backend = nullptr;
+  std::unique_ptr<Backend> owned;
+  Backend* operator->() const { return backend; }
+  Backend& operator*() const { return *backend; }
+  explicit operator bool() const { return backend != nullptr; }
+};
+
+// The one place a test creates a backend. A GPU backend without its device skips the calling test; an unknown name
+// is a test bug, so it throws.
+inline BackendHandle make_test_backend(const std::string& name) {
+  BackendHandle h;
+  if (name == "cpu") {
+    h.owned = make_cpu_backend();
+    h.backend = h.owned.get();
+    return h;
+  }
+#ifdef GDMR_HAVE_VULKAN
+  if (name == "vulkan") {
+    h.backend = shared_vulkan_backend();
+    return h;
+  }
+#endif
   throw std::invalid_argument("make_test_backend: unknown backend \"" + name + "\"");
 }
+
+// Skips the current test when `name` is a GPU backend this machine cannot run.
+#define GDMR_SKIP_IF_UNAVAILABLE(name)                                                         \
+  do {                                                                                          \
+    if (!make_test_backend(name)) GTEST_SKIP() << "backend " << (name) << " has no usable device here"; \
+  } while (0)
 
 // gtest names the instantiations after the backend ("Assets/RefineAssets.Quality/cpu_airfoil").
 inline std::string backend_param_name(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
@@ -31,7 +69,8 @@ inline std::string backend_param_name(const ::testing::TestParamInfo<std::string
 // Refines `mesh` in place on the named backend and returns the report (the backend lives only for this call:
 // Refiner::run fetches the result into `mesh` before returning).
 inline RefineReport refine_on(const std::string& backend_name, Mesh& mesh, const RefineOptions& opt) {
-  std::unique_ptr<Backend> backend = make_test_backend(backend_name);
+  BackendHandle backend = make_test_backend(backend_name);
+  if (!backend) throw std::runtime_error("backend " + backend_name + " has no usable device here");
   Refiner refiner(*backend, mesh, opt);
   return refiner.run();
 }

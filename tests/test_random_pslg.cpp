@@ -96,7 +96,10 @@ TEST(RandomPslgGenerator, AngleFloorHolds) {
   EXPECT_GT(holes, 100);
 }
 
-class RandomRefine : public ::testing::TestWithParam<std::string> {};
+class RandomRefine : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override { GDMR_SKIP_IF_UNAVAILABLE(GetParam()); }
+};
 
 struct RunResult {
   RefineReport report;

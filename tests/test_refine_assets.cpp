@@ -58,6 +58,7 @@ using Param = std::tuple<std::string, std::string>;  // backend, asset
 
 class RefineAssets : public ::testing::TestWithParam<Param> {
  protected:
+  void SetUp() override { GDMR_SKIP_IF_UNAVAILABLE(backend()); }
   const std::string& backend() const { return std::get<0>(GetParam()); }
   const std::string& name() const { return std::get<1>(GetParam()); }
 };

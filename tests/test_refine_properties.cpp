@@ -70,6 +70,7 @@ double mean_quality(const Mesh& m) {
 
 class RefineProperties : public ::testing::TestWithParam<std::string> {
  protected:
+  void SetUp() override { GDMR_SKIP_IF_UNAVAILABLE(backend()); }
   const std::string& backend() const { return GetParam(); }
 };
 

@@ -71,7 +71,7 @@
 #define GDMR_BUF_CANDS 9u        /* 56-byte candidate records */
 #define GDMR_BUF_FOOTPRINT 10u   /* uint pool of footprint triangles */
 #define GDMR_BUF_COUNTERS 11u    /* uint counters, see GDMR_CNT_* */
-#define GDMR_BUF_EDGE_CLAIM 12u  /* uint per edge slot (4 per triangle): split de-duplication stamp */
+#define GDMR_BUF_EDGE_CLAIM 12u  /* uint per edge slot (4 per triangle): epoch stamp de-duplicating splits and flips */
 #define GDMR_BUF_TRI_MARK 13u    /* uint per triangle: epoch in which the triangle was rewritten */
 #define GDMR_BUF_FORWARD 14u     /* uint per edge slot (4 per triangle): where a rewritten triangle's old edge went */
 #define GDMR_BUF_FLIP_CLAIM 15u  /* uint64 per triangle: (epoch << 32) | ~edge key, atomicMax */
