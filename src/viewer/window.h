@@ -1,0 +1,37 @@
+// The GLFW window: creation without an OpenGL context (Vulkan draws into it), files dropped onto it, and whether
+// its framebuffer changed size. Mouse and keyboard go through Dear ImGui's GLFW backend (imgui_layer.h), which
+// tells the app whether the UI wants them.
+#pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
+struct GLFWwindow;
+
+namespace gdmr {
+
+class Window {
+ public:
+  // Throws EnvironmentError (gpu_device.h) without a display or without Vulkan support in GLFW.
+  Window(int width, int height, const std::string& title);
+  ~Window();
+  Window(const Window&) = delete;
+  Window& operator=(const Window&) = delete;
+
+  GLFWwindow* handle() const { return window_; }
+  bool should_close() const;
+  void set_title(const std::string& title);
+  // Framebuffer size in pixels (what the swapchain must match); (0, 0) while minimised.
+  std::pair<int, int> framebuffer_size() const;
+  // Blocks until the window has a non-zero framebuffer again (minimised windows have no swapchain).
+  void wait_while_minimised() const;
+  // Paths dropped onto the window since the last call.
+  std::vector<std::string> take_drops();
+
+ private:
+  static void on_drop(GLFWwindow* w, int count, const char** paths);
+  GLFWwindow* window_ = nullptr;
+  std::vector<std::string> drops_;
+};
+
+}  // namespace gdmr
