@@ -1,0 +1,368 @@
+// The host half of the CUDA backend, mirroring VulkanBackend (backends/vulkan/vk_backend.cpp) step for step:
+// the same buffer sizes and growth, the same epochs, the same counters read after each pass, candidates
+// downloaded straight into the CandidateSet, winners uploaded as 4-uint records with slots in the serial
+// reference's order, flips in rounds until no queued edge is flippable.
+#include "backends/cuda/cuda_backend.h"
+
+#include <cuda_runtime_api.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <stdexcept>
+
+#include "backends/cuda/cuda_buffer.h"
+#include "backends/cuda/cuda_check.h"
+#include "backends/cuda/cuda_pass.h"
+#include "backends/cuda/cuda_profiler.h"
+#include "core/error.h"
+#include "refine/segment_rules.h"
+
+namespace gdmr {
+namespace {
+
+using cuda::DeviceCandidate;
+using cuda::Kernel;
+using cuda::PassArgs;
+using cuda::PassParams;
+
+// The device record is the host record, offset for offset, so candidates need no conversion.
+static_assert(sizeof(Candidate) == sizeof(DeviceCandidate));
+static_assert(offsetof(Candidate, point) == offsetof(DeviceCandidate, px));
+static_assert(offsetof(Candidate, priority) == offsetof(DeviceCandidate, priority));
+static_assert(offsetof(Candidate, kind) == offsetof(DeviceCandidate, kind));
+static_assert(offsetof(Candidate, loc) == offsetof(DeviceCandidate, loc));
+static_assert(offsetof(Candidate, where) == offsetof(DeviceCandidate, where));
+static_assert(offsetof(Candidate, source) == offsetof(DeviceCandidate, source));
+static_assert(offsetof(Candidate, segment) == offsetof(DeviceCandidate, segment));
+static_assert(offsetof(Candidate, fp_begin) == offsetof(DeviceCandidate, fp_begin));
+static_assert(offsetof(Candidate, fp_count) == offsetof(DeviceCandidate, fp_count));
+static_assert(offsetof(Candidate, new_triangles) == offsetof(DeviceCandidate, new_triangles));
+static_assert(cuda::kShellTolerance == kShellTolerance, "the kernels' shell tolerance must be the host's");
+static_assert(sizeof(Vec2) == 16 && sizeof(Segment) == 12, "mesh arrays must be the device layout");
+
+// Bytes per element of each table buffer, and what the element counts follow (the Vulkan backend's table).
+enum class Per { kVertex, kTriangle, kSegment, kRegion, kCandidate, kFixed };
+struct BufferSpec {
+  const char* name;
+  size_t bytes;
+  Per per;
+};
+constexpr BufferSpec kSpecs[GDMR_NUM_BUFFERS] = {
+    {"points", 16, Per::kVertex},        {"vert_kind", 4, Per::kVertex},      {"tri_v", 12, Per::kTriangle},
+    {"tri_n", 12, Per::kTriangle},       {"tri_seg", 12, Per::kTriangle},     {"tri_region", 4, Per::kTriangle},
+    {"segments", 12, Per::kSegment},     {"seg_flags", 4, Per::kSegment},     {"regions", 16, Per::kRegion},
+    {"candidates", 56, Per::kCandidate}, {"footprint", 4, Per::kFixed},       {"counters", 4, Per::kFixed},
+    {"edge_claim", 16, Per::kTriangle},  {"tri_mark", 4, Per::kTriangle},     {"forward", 16, Per::kTriangle},
+    {"flip_claim", 8, Per::kTriangle},   {"winners", 16, Per::kFixed},        {"work_in", 4, Per::kFixed},
+    {"work_out", 4, Per::kFixed},        {"work_flag", 4, Per::kFixed},
+};
+
+struct Counters {
+  uint32_t v[GDMR_NUM_COUNTERS];
+  uint64_t qsum() const { return uint64_t(v[GDMR_CNT_QSUM_LO]) | (uint64_t(v[GDMR_CNT_QSUM_HI]) << 32); }
+};
+
+[[noreturn]] void no_gpu(cudaError_t err) {
+  throw std::runtime_error(std::string("CUDA backend needs an NVIDIA GPU: ") + cudaGetErrorString(err));
+}
+
+// The device to use, or a clear error when there is none.
+int pick_device(int requested) {
+  int count = 0;
+  const cudaError_t err = cudaGetDeviceCount(&count);
+  if (err != cudaSuccess) no_gpu(err);
+  if (count == 0) no_gpu(cudaErrorNoDevice);
+  int device = requested;
+  if (device < 0) {
+    const char* env = std::getenv("GDMR_CUDA_DEVICE");
+    device = env && *env ? std::atoi(env) : 0;
+  }
+  if (device < 0 || device >= count)
+    throw std::runtime_error("CUDA device " + std::to_string(device) + " requested, but " + std::to_string(count) +
+                             " device(s) present");
+  return device;
+}
+
+class CudaBackend final : public CudaBackendApi {
+ public:
+  explicit CudaBackend(const CudaBackendOptions& opt) {
+    device_ = pick_device(opt.device);
+    cudaError_t err = cudaSetDevice(device_);
+    if (err == cudaSuccess) err = cudaGetDeviceProperties(&prop_, device_);
+    if (err != cudaSuccess) no_gpu(err);
+    // Fails here, not at the first pass, when the build has no code for this device (CMAKE_CUDA_ARCHITECTURES).
+    err = cuda::probe_kernels();
+    if (err != cudaSuccess) {
+      (void)cudaGetLastError();
+      throw std::runtime_error(std::string("CUDA backend needs an NVIDIA GPU: ") + cudaGetErrorString(err) + " (" +
+                               prop_.name + ", compute capability " + std::to_string(prop_.major) + "." +
+                               std::to_string(prop_.minor) + ")");
+    }
+    if (opt.profile) profiler_ = std::make_unique<CudaProfiler>();
+  }
+
+  std::string name() const override { return "cuda (" + device_name() + ")"; }
+  std::string device_name() const override { return prop_.name; }
+
+  void load(Mesh& mesh, const RefineOptions& opt) override {
+    nv_ = mesh.num_vertices();
+    nt_ = mesh.num_triangles();
+    ns_ = static_cast<uint32_t>(mesh.segments.size());
+    const uint32_t nr = static_cast<uint32_t>(mesh.regions.size());
+    const size_t vcap = std::max<size_t>(size_t(nv_) * 2, 1024), tcap = std::max<size_t>(size_t(nt_) * 2, 1024);
+    for (uint32_t b = 0; b < GDMR_NUM_BUFFERS; ++b) {
+      size_t count = 1024;
+      switch (kSpecs[b].per) {
+        case Per::kVertex: count = vcap; break;
+        case Per::kTriangle: count = tcap; break;
+        case Per::kSegment: count = std::max<size_t>(ns_, 1); break;
+        case Per::kRegion: count = std::max<size_t>(nr, 1); break;
+        case Per::kCandidate: count = tcap; break;
+        case Per::kFixed:
+          count = b == GDMR_BUF_COUNTERS ? GDMR_NUM_COUNTERS : b == GDMR_BUF_FOOTPRINT ? tcap * 8 : b == GDMR_BUF_WINNERS ? tcap / 2 : tcap * 2;
+          break;
+      }
+      buf_[b] = CudaBuffer();  // free the previous mesh's buffer before allocating this one's
+      buf_[b] = CudaBuffer(kSpecs[b].bytes * count, kSpecs[b].name);  // zero-filled: stamps start at epoch 0
+    }
+    buf_[GDMR_BUF_POINTS].upload(std::span<const Vec2>(mesh.points));
+    buf_[GDMR_BUF_VERT_KIND].upload(std::span<const uint32_t>(mesh.vert_kind));
+    buf_[GDMR_BUF_TRI_V].upload(std::span<const uint32_t>(mesh.tri_v));
+    buf_[GDMR_BUF_TRI_N].upload(std::span<const uint32_t>(mesh.tri_n));
+    buf_[GDMR_BUF_TRI_SEG].upload(std::span<const uint32_t>(mesh.tri_seg));
+    buf_[GDMR_BUF_TRI_REGION].upload(std::span<const uint32_t>(mesh.tri_region));
+    if (ns_) {
+      buf_[GDMR_BUF_SEGMENTS].upload(std::span<const Segment>(mesh.segments));
+      const std::vector<uint32_t> flags = small_angle_flags(mesh, opt.shell_angle_deg);
+      buf_[GDMR_BUF_SEG_FLAGS].upload(std::span<const uint32_t>(flags));
+    }
+    if (nr) {
+      std::vector<Vec2> regions(nr);  // (attribute, max area) per region
+      for (uint32_t r = 0; r < nr; ++r) regions[r] = {mesh.regions[r].attribute, mesh.regions[r].max_area};
+      buf_[GDMR_BUF_REGIONS].upload(std::span<const Vec2>(regions));
+    }
+    work_count_ = 0;
+    epoch_ = 0;
+    params_ = PassParams{};
+    if (opt.quality) {
+      const double s = std::sin(opt.min_angle_deg * M_PI / 180.0);
+      params_.ratio_bound2 = 1.0 / (4.0 * s * s);
+    }
+    params_.max_area = opt.max_area;
+    params_.num_segments = ns_;
+    params_.flags = (opt.concentric_shells ? cuda::kPfShells : 0) | (opt.regional_areas ? cuda::kPfRegional : 0) |
+                    (opt.no_boundary_steiner == 1 ? cuda::kPfNoBoundary : 0) |
+                    (opt.no_boundary_steiner >= 2 ? cuda::kPfNoSegment : 0);
+  }
+
+  void classify_segments(CandidateSet& out) override { run_classify(Kernel::kClassifySegments, &out, false); }
+  TriangleCensus classify_triangles(CandidateSet& out) override {
+    return census_of(run_classify(Kernel::kClassifyTriangles, &out, true));
+  }
+  TriangleCensus census() override { return census_of(run_classify(Kernel::kCount, nullptr, true)); }
+
+  void insert(const CandidateSet& set, std::span<const uint32_t> winners) override {
+    if (winners.empty()) return;
+    // Slots in the serial reference's order: vertex nv + k, triangles appended winner by winner.
+    std::vector<uint32_t> rec(4 * winners.size());
+    uint32_t nt = nt_;
+    for (size_t k = 0; k < winners.size(); ++k) {
+      rec[4 * k] = winners[k];
+      rec[4 * k + 1] = nv_ + static_cast<uint32_t>(k);
+      rec[4 * k + 2] = nt;
+      rec[4 * k + 3] = 0;
+      nt += set.cands[winners[k]].new_triangles;
+    }
+    const uint32_t w = static_cast<uint32_t>(winners.size());
+    reserve(nv_ + w, nt);
+    ensure(GDMR_BUF_WINNERS, rec.size() * 4);
+    ensure(GDMR_BUF_WORK_OUT, size_t(6) * w * 4);
+    buf_[GDMR_BUF_WINNERS].upload(std::span<const uint32_t>(rec));
+    PassArgs a = args(w);
+    a.p.epoch = ++epoch_;
+    a.p.work_capacity = static_cast<uint32_t>(buf_[GDMR_BUF_WORK_OUT].size() / 4);
+    clear_counters();
+    run(Kernel::kInsert, a);
+    run(Kernel::kInsertLink, a);
+    nv_ += w;
+    nt_ = nt;
+    const Counters c = read_counters();
+    check_overflow(c, "insert");
+    swap_work(c.v[GDMR_CNT_WORK_OUT]);
+  }
+
+  uint64_t flip() override {
+    uint64_t flips = 0;
+    while (work_count_ > 0) {
+      ensure(GDMR_BUF_WORK_OUT, size_t(4) * work_count_ * 4);
+      ensure(GDMR_BUF_WORK_FLAG, size_t(work_count_) * 4);
+      PassArgs a = args(work_count_);
+      a.p.epoch = ++epoch_;
+      a.p.work_capacity = static_cast<uint32_t>(buf_[GDMR_BUF_WORK_OUT].size() / 4);
+      clear_counters();
+      run(Kernel::kFlipMark, a);
+      run(Kernel::kFlipApply, a);
+      run(Kernel::kFlipLink, a);
+      const Counters c = read_counters();
+      check_overflow(c, "flip");
+      flips += c.v[GDMR_CNT_FLIPS];
+      if (c.v[GDMR_CNT_FLIPPABLE] == 0) {
+        work_count_ = 0;
+        break;
+      }
+      swap_work(c.v[GDMR_CNT_WORK_OUT]);
+    }
+    return flips;
+  }
+
+  void fetch(Mesh& out) override {
+    out.points.resize(nv_);
+    out.vert_kind.resize(nv_);
+    out.tri_v.resize(3 * size_t(nt_));
+    out.tri_n.resize(3 * size_t(nt_));
+    out.tri_seg.resize(3 * size_t(nt_));
+    out.tri_region.resize(nt_);
+    buf_[GDMR_BUF_POINTS].download(std::span<Vec2>(out.points));
+    buf_[GDMR_BUF_VERT_KIND].download(std::span<uint32_t>(out.vert_kind));
+    buf_[GDMR_BUF_TRI_V].download(std::span<uint32_t>(out.tri_v));
+    buf_[GDMR_BUF_TRI_N].download(std::span<uint32_t>(out.tri_n));
+    buf_[GDMR_BUF_TRI_SEG].download(std::span<uint32_t>(out.tri_seg));
+    buf_[GDMR_BUF_TRI_REGION].download(std::span<uint32_t>(out.tri_region));
+  }
+
+  uint32_t num_triangles() const override { return nt_; }
+  uint32_t num_vertices() const override { return nv_; }
+
+  std::vector<CudaPassProfile> profile() const override {
+    std::vector<CudaPassProfile> out;
+    for (const auto& [name, p] : profile_) out.push_back(p);
+    std::sort(out.begin(), out.end(), [](const CudaPassProfile& a, const CudaPassProfile& b) { return a.ms > b.ms; });
+    return out;
+  }
+
+  uint64_t device_bytes() const override {
+    uint64_t total = 0;
+    for (const auto& b : buf_) total += b.size();
+    return total;
+  }
+
+ private:
+  PassArgs args(uint32_t n) const {
+    PassArgs a;
+    for (uint32_t b = 0; b < GDMR_NUM_BUFFERS; ++b) a.buf[b] = buf_[b].data();
+    a.p = params_;
+    a.p.n = n;
+    a.p.num_triangles = nt_;
+    a.p.num_vertices = nv_;
+    a.p.cand_capacity = static_cast<uint32_t>(std::min<size_t>(buf_[GDMR_BUF_CANDS].size() / 56, UINT32_MAX));
+    a.p.fp_capacity = static_cast<uint32_t>(std::min<size_t>(buf_[GDMR_BUF_FOOTPRINT].size() / 4, UINT32_MAX));
+    return a;
+  }
+
+  // Grows a buffer to at least `bytes` (geometrically, so repeated growth stays amortised).
+  void ensure(uint32_t b, size_t bytes) {
+    if (buf_[b].size() >= bytes) return;
+    buf_[b].grow(std::max<size_t>(bytes, buf_[b].size() + buf_[b].size() / 2));
+  }
+  void reserve(uint32_t vertices, uint32_t triangles) {
+    if (triangles > GDMR_MAX_TRIANGLES) throw LimitError("mesh would exceed the 2^30 triangles an edge reference can address");
+    for (uint32_t b = 0; b < GDMR_NUM_BUFFERS; ++b) {
+      if (kSpecs[b].per == Per::kVertex) ensure(b, kSpecs[b].bytes * vertices);
+      if (kSpecs[b].per == Per::kTriangle) ensure(b, kSpecs[b].bytes * triangles);
+    }
+  }
+  // The lists trade places: what this pass queued is what the next one reads (the next launch carries the new
+  // pointers, so nothing else needs updating).
+  void swap_work(uint32_t count) {
+    std::swap(buf_[GDMR_BUF_WORK_IN], buf_[GDMR_BUF_WORK_OUT]);
+    work_count_ = count;
+  }
+
+  void run(Kernel k, const PassArgs& a) {
+    if (a.p.n == 0) return;
+    if (profiler_) profiler_->begin(cuda::kernel_name(k));
+    const cudaError_t err = cuda::launch(k, a);
+    if (err != cudaSuccess) throw CudaError(std::string("launching ") + cuda::kernel_name(k), err);
+    if (profiler_) profiler_->end();
+  }
+  void clear_counters() { GDMR_CUDA_CHECK(cudaMemset(buf_[GDMR_BUF_COUNTERS].data(), 0, 4 * GDMR_NUM_COUNTERS)); }
+  // Waits for the pass (cudaMemcpy on the legacy stream follows every launch before it); a kernel that faulted
+  // reports here.
+  Counters read_counters() {
+    Counters c;
+    buf_[GDMR_BUF_COUNTERS].download_bytes(c.v, sizeof c.v);
+    if (profiler_) profiler_->collect(profile_);
+    return c;
+  }
+  static void check_overflow(const Counters& c, const char* pass) {
+    if (c.v[GDMR_CNT_OVERFLOW] & 4u) throw std::logic_error(std::string(pass) + ": flip work list overflowed its capacity");
+  }
+
+  // Runs a classify pass (kCount: none, the census only), re-running it after growing the candidate pools when
+  // they overflowed, and downloads the candidates and their footprints into `out`. With `with_census`, the census
+  // kernel runs first, as in the Vulkan backend's submit.
+  Counters run_classify(Kernel pass, CandidateSet* out, bool with_census) {
+    for (;;) {
+      PassArgs a = args(nt_);
+      a.p.epoch = ++epoch_;
+      clear_counters();
+      if (with_census) run(Kernel::kCensus, a);
+      if (pass != Kernel::kCount) run(pass, a);
+      const Counters c = read_counters();
+      if (c.v[GDMR_CNT_OVERFLOW] & 1u) {
+        ensure(GDMR_BUF_CANDS, size_t(56) * c.v[GDMR_CNT_CANDS] + 56);
+        ensure(GDMR_BUF_FOOTPRINT, size_t(4) * c.v[GDMR_CNT_FOOTPRINT] + 4);
+        continue;
+      }
+      if (out && c.v[GDMR_CNT_CANDS]) {
+        const size_t n0 = out->cands.size(), f0 = out->footprint.size();
+        out->cands.resize(n0 + c.v[GDMR_CNT_CANDS]);
+        out->footprint.resize(f0 + c.v[GDMR_CNT_FOOTPRINT]);
+        buf_[GDMR_BUF_CANDS].download(std::span<Candidate>(out->cands.data() + n0, c.v[GDMR_CNT_CANDS]));
+        buf_[GDMR_BUF_FOOTPRINT].download(std::span<uint32_t>(out->footprint.data() + f0, c.v[GDMR_CNT_FOOTPRINT]));
+        if (f0)
+          for (size_t i = n0; i < out->cands.size(); ++i) out->cands[i].fp_begin += static_cast<uint32_t>(f0);
+      }
+      return c;
+    }
+  }
+
+  TriangleCensus census_of(const Counters& c) const {
+    TriangleCensus cs;
+    cs.triangles = nt_;
+    cs.poor = c.v[GDMR_CNT_POOR];
+    cs.exempt = c.v[GDMR_CNT_EXEMPT];
+    cs.rejected = c.v[GDMR_CNT_REJECTED];
+    float worst;
+    std::memcpy(&worst, &c.v[GDMR_CNT_WORST_RATIO], 4);
+    cs.worst_ratio = worst;
+    cs.mean_quality = nt_ ? double(c.qsum()) / GDMR_QUALITY_SCALE / nt_ : 0;
+    return cs;
+  }
+
+  int device_ = 0;
+  cudaDeviceProp prop_{};
+  std::unique_ptr<CudaProfiler> profiler_;
+  std::map<std::string, CudaPassProfile> profile_;
+  CudaBuffer buf_[GDMR_NUM_BUFFERS];
+  PassParams params_;
+  uint32_t nv_ = 0, nt_ = 0, ns_ = 0, epoch_ = 0, work_count_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<CudaBackendApi> make_cuda_backend_api(const CudaBackendOptions& opt) {
+  return std::make_unique<CudaBackend>(opt);
+}
+
+std::unique_ptr<Backend> make_cuda_backend(int device) {
+  CudaBackendOptions opt;
+  opt.device = device;
+  return make_cuda_backend_api(opt);
+}
+
+}  // namespace gdmr

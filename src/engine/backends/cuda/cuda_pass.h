@@ -1,0 +1,78 @@
+// What the host hands every CUDA kernel, and the launcher the host calls. Plain C++ (no device code), included by
+// the host class (cuda_backend.cpp, compiled by the host compiler) and by the kernels (cuda_passes.cu), so both
+// sides agree on these records byte for byte.
+//
+// The Vulkan passes read their buffers through a table of device addresses in a buffer and their scalars from
+// push constants; here the same table (GDMR_BUF_* order, core/layout.h) and the same scalars travel as one kernel
+// argument (224 bytes, well inside CUDA's 4 KiB parameter space), so a buffer that grew or a work list that was
+// swapped needs no table upload: the next launch simply carries the new pointers.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+
+#include <cuda_runtime_api.h>
+
+#include "core/layout.h"
+
+namespace gdmr::cuda {
+
+// Pass flags: the same bits as GDMR_PF_* in shaders/mesh.glsl (they live there, not in layout.h).
+inline constexpr uint32_t kPfShells = 1;      // concentric shells on
+inline constexpr uint32_t kPfRegional = 2;    // regional area bounds on
+inline constexpr uint32_t kPfNoBoundary = 4;  // -Y: no Steiner points on boundary segments
+inline constexpr uint32_t kPfNoSegment = 8;   // -YY: none on any segment
+
+// Relative tolerance of "on one concentric shell" in the small-angle exemption: refine/segment_rules.h's
+// kShellTolerance (cuda_backend.cpp checks that they agree; the kernels do not include that C++20 header).
+inline constexpr double kShellTolerance = 1e-6;
+
+// The scalars of a pass: the Vulkan push-constant block (PassParams in shaders/mesh.glsl) without the table address.
+struct PassParams {
+  double ratio_bound2 = std::numeric_limits<double>::infinity();  // squared radius-edge bound (1 / (4 sin^2 theta)); +inf when no angle bound
+  double max_area = -1;             // global area bound, <= 0: none
+  uint32_t n = 0;                   // items in this launch
+  uint32_t epoch = 0;               // increases with every pass that stamps buffers
+  uint32_t num_triangles = 0, num_vertices = 0, num_segments = 0;
+  uint32_t flags = 0;               // kPf*
+  uint32_t cand_capacity = 0, fp_capacity = 0, work_capacity = 0;
+  uint32_t base = 0;                // unused, kept so the block reads like the GLSL one
+};
+
+struct PassArgs {
+  void* buf[GDMR_NUM_BUFFERS] = {};  // device pointers, indexed by GDMR_BUF_*
+  PassParams p;
+};
+
+// The 56-byte candidate record: GpuCandidate in shaders/mesh.glsl, struct Candidate in refine/candidates.h
+// (cuda_backend.cpp checks every offset against Candidate, so candidates download straight into a CandidateSet).
+struct DeviceCandidate {
+  double px, py;
+  double priority;
+  uint32_t kind, loc, where, source, segment, fp_begin, fp_count, new_triangles;
+};
+static_assert(sizeof(DeviceCandidate) == 56, "DeviceCandidate must match GpuCandidate (56 bytes)");
+
+// One kernel per GLSL compute shader, same names.
+enum class Kernel : int {
+  kCensus,
+  kClassifySegments,
+  kClassifyTriangles,
+  kInsert,
+  kInsertLink,
+  kFlipMark,
+  kFlipApply,
+  kFlipLink,
+  kCount
+};
+const char* kernel_name(Kernel k);
+
+// Launches kernel `k` over args.p.n items (nothing when n == 0) on the legacy default stream, so launches and
+// cudaMemcpy calls run in issue order. Returns the launch's error (cudaGetLastError), not the kernel's outcome.
+cudaError_t launch(Kernel k, const PassArgs& args);
+
+// Asks the runtime for every kernel's attributes: fails (cudaErrorNoKernelImageForDevice, typically) when this
+// build holds no code the current device can run, before any pass is attempted.
+cudaError_t probe_kernels();
+
+}  // namespace gdmr::cuda

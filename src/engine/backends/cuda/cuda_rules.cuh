@@ -1,0 +1,103 @@
+// Segment rules and triangle status: shaders/segment_rules.glsl and shaders/triangle_status.glsl (the same rules
+// as refine/segment_rules.cpp and the serial reference's scan): split points (midpoint or concentric shell), the
+// small-input-angle exemption, the -Y / -YY switches, and poor / exempt / fine.
+#pragma once
+#include "backends/cuda/cuda_geometry.cuh"
+#include "backends/cuda/cuda_mesh.cuh"
+
+namespace gdmr::cuda {
+
+__device__ inline bool end_flag(const DeviceMesh& m, u32 s, u32 v, u32 bit_a, u32 bit_b) {
+  const u32 f = m.seg_flags[s];
+  return (m.segments[3u * s] == v && (f & bit_a) != 0u) || (m.segments[3u * s + 1u] == v && (f & bit_b) != 0u);
+}
+__device__ inline bool small_end(const DeviceMesh& m, u32 s, u32 v) {
+  return end_flag(m, s, v, GDMR_SEG_SMALL_A, GDMR_SEG_SMALL_B);
+}
+__device__ inline bool shared_end(const DeviceMesh& m, u32 s, u32 v) {
+  return end_flag(m, s, v, GDMR_SEG_SHARED_A, GDMR_SEG_SHARED_B);
+}
+
+// 2^round(log2 x) from the binary exponent: x = m 2^e with m in [0.5, 1) (refine/segment_rules.cpp pow2_nearest).
+__device__ inline double pow2_nearest(double x) {
+  int e = 0;
+  const double m = frexp(x, &e);
+  return ldexp(1.0, m >= 0.70710678118654752 ? e : e - 1);
+}
+
+__device__ inline double2 split_point(const DeviceMesh& m, u32 a, u32 b, u32 s) {
+  const double2 pa = m.P(a), pb = m.P(b);
+  if ((m.pc.flags & kPfShells) != 0u) {
+    const bool sa = m.vert_kind[a] == GDMR_VERT_INPUT && shared_end(m, s, a);
+    const bool sb = m.vert_kind[b] == GDMR_VERT_INPUT && shared_end(m, s, b);
+    if (sa != sb) {
+      const double2 from = sa ? pa : pb, to = sa ? pb : pa;
+      const double len = sqrt(dist2(from, to));  // correctly rounded in CUDA, as on the host
+      const double d = pow2_nearest(0.5 * len);
+      const double f = d / len;
+      return make_double2(from.x + (to.x - from.x) * f, from.y + (to.y - from.y) * f);
+    }
+  }
+  return make_double2((pa.x + pb.x) * 0.5, (pa.y + pb.y) * 0.5);
+}
+
+__device__ inline bool exempt_small_angle(const DeviceMesh& m, u32 t, const Shape& sh) {
+  u32 e = 0u;
+  double best = sh.l0;
+  if (sh.l1 < best) {
+    e = 1u;
+    best = sh.l1;
+  }
+  if (sh.l2 < best) e = 2u;
+  const u32 p = m.tv(t, e), q = m.tv(t, (e + 1u) % 3u);
+  const u32 s1 = m.vert_kind[p], s2 = m.vert_kind[q];
+  if (s1 >= m.pc.num_segments || s2 >= m.pc.num_segments || s1 == s2) return false;
+  const u32 a1 = m.segments[3u * s1], b1 = m.segments[3u * s1 + 1u];
+  const u32 a2 = m.segments[3u * s2], b2 = m.segments[3u * s2 + 1u];
+  u32 v = GDMR_NONE;
+  if ((a1 == a2 || a1 == b2) && small_end(m, s1, a1) && small_end(m, s2, a1)) v = a1;
+  else if ((b1 == a2 || b1 == b2) && small_end(m, s1, b1) && small_end(m, s2, b1)) v = b1;
+  if (v == GDMR_NONE) return false;
+  // Only a pair on one concentric shell around v.
+  const double d1 = sqrt(dist2(m.P(p), m.P(v))), d2 = sqrt(dist2(m.P(q), m.P(v)));
+  return fabs(d1 - d2) <= kShellTolerance * fmax(d1, d2);
+}
+
+// May subsegment edge e be split (the -Y / -YY switches)?
+__device__ inline bool splittable(const DeviceMesh& m, u32 e) {
+  if ((m.pc.flags & kPfNoSegment) != 0u) return false;
+  return !((m.pc.flags & kPfNoBoundary) != 0u && m.e_twin(e) == GDMR_NONE);
+}
+
+enum : u32 { kTriFine = 0u, kTriPoor = 1u, kTriExempt = 2u };
+
+struct TriStatus {
+  Shape sh;
+  double re2, amax;
+  bool bad_angle, bad_area;
+  u32 status;
+};
+
+__device__ inline double area_bound(const DeviceMesh& m, u32 t) {
+  double amax = m.pc.max_area;
+  const u32 r = m.tri_region[t];
+  if ((m.pc.flags & kPfRegional) != 0u && r != GDMR_NONE) {
+    const double rmax = m.regions[r].y;
+    if (rmax > 0.0) amax = amax > 0.0 ? fmin(amax, rmax) : rmax;
+  }
+  return amax;
+}
+
+__device__ inline TriStatus triangle_status(const DeviceMesh& m, u32 t) {
+  TriStatus s;
+  s.sh = tri_shape(m.P(m.tv(t, 0u)), m.P(m.tv(t, 1u)), m.P(m.tv(t, 2u)));
+  s.re2 = radius_edge2(s.sh);
+  s.amax = area_bound(m, t);
+  s.bad_angle = s.re2 > m.pc.ratio_bound2;
+  s.bad_area = s.amax > 0.0 && s.sh.area > s.amax;
+  s.status = kTriFine;
+  if (s.bad_angle || s.bad_area) s.status = (!s.bad_area && exempt_small_angle(m, t, s.sh)) ? kTriExempt : kTriPoor;
+  return s;
+}
+
+}  // namespace gdmr::cuda
