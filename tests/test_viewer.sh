@@ -4,7 +4,8 @@
 # (src/viewer/test/png_check.cpp): every picture shows a mesh in the quality-ramp colours with its segments and the
 # side panel; the refined picture differs from the first and its colours read back a mean smallest angle at least
 # 5 degrees higher; the cpu and Vulkan pictures are the same (the backends build identical meshes).
-# Exit 77 (skipped) without xvfb-run/Xvfb, or when the viewer finds no display or usable Vulkan device (its exit 3).
+# The refined Vulkan mesh is also checked by the engine's checker (--check: valid, Delaunay, conforming to the input).
+# Exit 77 (skipped) without xvfb-run/Xvfb, or when the viewer finds no display or usable Vulkan device (its exit 5).
 #
 # usage: test_viewer.sh VIEWER CHECKER ASSETS_DIR OUT_DIR
 set -u
@@ -23,7 +24,7 @@ shot() {  # shot NAME VIEWER-ARGS...
   shift
   xvfb-run -a -s "-screen 0 1280x800x24" "$viewer" --screenshot "$out/$name.png" "$@" -q30 "$assets/key.poly"
   rc=$?
-  if [ $rc -eq 3 ]; then
+  if [ $rc -eq 5 ]; then
     echo "SKIP: the viewer found no display or no usable Vulkan device"
     exit 77
   fi
@@ -34,7 +35,7 @@ shot() {  # shot NAME VIEWER-ARGS...
 }
 
 shot it0 --iterations 0
-shot it6 --iterations 6
+shot it6 --iterations 6 --check
 shot it6_cpu --iterations 6 --backend cpu
 
 "$check" --panel $panel refines "$out/it0.png" "$out/it6.png" || exit 1

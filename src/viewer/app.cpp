@@ -147,9 +147,12 @@ void App::refine_step() {
   }
   view_->refresh(*session_);
   layer_dirty_ = true;
-  stats_.step_ms = static_cast<float>(1000 * session_->last_step_seconds());
-  stats_.refresh_ms = static_cast<float>(1000 * view_->digest().seconds);
-  step_log_.push_back(stats_.step_ms);
+  if (session_->last_step_inserted()) {  // the final step only takes the census that ends refinement
+    stats_.step_ms = static_cast<float>(1000 * session_->last_step_seconds());
+    stats_.refresh_ms = static_cast<float>(1000 * view_->digest().seconds);
+    step_log_.push_back(stats_.step_ms);
+    refresh_log_.push_back(stats_.refresh_ms);
+  }
   if (session_->done()) ui_.running = false;
 }
 
@@ -164,6 +167,12 @@ void App::apply(const UiActions& act) {
       std::string files;
       for (const std::string& f : session_->save_triangle(ui_.save_base, ui_.save)) files += " " + f;
       say("wrote" + files, false);
+    }
+    if (act.check && session_->loaded()) {
+      swapchain_->wait_frames();
+      bool ok = false;
+      const std::string verdict = session_->check(ok);
+      say(verdict, !ok);
     }
     if (act.save_vtu && session_->loaded()) {
       swapchain_->wait_frames();
@@ -185,14 +194,22 @@ void App::handle_mouse_and_keys(UiActions& act) {
         ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f))
       camera_.pan(io.MouseDelta.x * sx, io.MouseDelta.y * sy);
   }
-  if (!io.WantCaptureKeyboard) {
-    // ImGui 1.86 indexes keys by the platform's codes (GLFW_KEY_*).
-    if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false) && session_->loaded() && !session_->done())
-      ui_.running = !ui_.running;
-    if (ImGui::IsKeyPressed(GLFW_KEY_N) || ImGui::IsKeyPressed(GLFW_KEY_RIGHT)) act.step = true;
-    if (ImGui::IsKeyPressed(GLFW_KEY_R, false)) act.restart = true;
-    if (ImGui::IsKeyPressed(GLFW_KEY_F, false)) act.fit = true;
-    if (ImGui::IsKeyPressed(GLFW_KEY_W, false) && ui_.wireframe_available) ui_.draw.wireframe = !ui_.draw.wireframe;
+  const std::vector<int> keys = window_->take_keys();
+  if (io.WantCaptureKeyboard) return;  // typing into a text field
+  for (int key : keys) {
+    switch (key) {
+      case GLFW_KEY_SPACE:
+        if (session_->loaded() && !session_->done()) ui_.running = !ui_.running;
+        break;
+      case GLFW_KEY_N:
+      case GLFW_KEY_RIGHT: act.step = true; break;
+      case GLFW_KEY_R: act.restart = true; break;
+      case GLFW_KEY_F: act.fit = true; break;
+      case GLFW_KEY_W:
+        if (ui_.wireframe_available) ui_.draw.wireframe = !ui_.draw.wireframe;
+        break;
+      default: break;
+    }
   }
 }
 
@@ -296,6 +313,12 @@ int App::run() {
           std::printf("gdmr-viewer: %s: %u iterations, %u triangles, %u vertices, worst angle %.2f deg -> %s\n",
                       session_->path().c_str(), session_->report().iterations, session_->num_triangles(),
                       session_->num_vertices(), view_->digest().min_angle_deg, path.c_str());
+        if (args_.check && session_->loaded()) {
+          bool ok = false;
+          const std::string verdict = session_->check(ok);
+          std::printf("gdmr-viewer: %s\n", verdict.c_str());
+          if (!ok) return 3;
+        }
         return gpu_->validation_messages() ? 4 : 0;
       }
     }
@@ -317,13 +340,14 @@ void App::print_frame_times() const {
     std::sort(v.begin(), v.end());
     double sum = 0;
     for (float x : v) sum += x;
-    std::printf("gdmr-viewer: %s: %zu frames, mean %.2f ms, median %.2f ms, p95 %.2f ms\n", what, v.size(),
+    std::printf("gdmr-viewer: %s: %zu times, mean %.2f ms, median %.2f ms, p95 %.2f ms\n", what, v.size(),
                 sum / v.size(), v[v.size() / 2], v[std::min(v.size() - 1, v.size() * 95 / 100)]);
   };
   report("frames reusing the mesh picture", blit_only);
   report("frames redrawing the mesh, no step", redrawn);
   report("frames with a step (step + digest + redraw)", with_step);
   report("steps (refinement only)", step_log_);
+  report("digests after the steps (GPU digest, readback, markers; cpu: + upload)", refresh_log_);
   std::printf("gdmr-viewer: %u triangles drawn, present mode %s, device %s\n", session_->num_triangles(),
               stats_.present_mode, gpu_->name().c_str());
 }

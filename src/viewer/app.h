@@ -81,6 +81,7 @@ class App {
   };
   std::vector<FrameRecord> frame_log_;  // every frame, for --frame-times
   std::vector<float> step_log_;         // every step's wall time (ms)
+  std::vector<float> refresh_log_;      // the digest + marker upload after each step (ms)
 };
 
 }  // namespace gdmr

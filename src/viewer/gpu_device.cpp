@@ -77,7 +77,7 @@ GpuDevice::GpuDevice(GLFWwindow* window, bool validation) {
     throw EnvironmentError("no Vulkan 1.2 loader");
   uint32_t glfw_count = 0;
   const char** glfw_exts = glfwGetRequiredInstanceExtensions(&glfw_count);
-  if (!glfw_exts) throw EnvironmentError("the window system offers no Vulkan surface extension");
+  if (!glfw_exts) throw EnvironmentError("no Vulkan driver for windows (GLFW found no Vulkan surface extension)");
   std::vector<const char*> exts(glfw_exts, glfw_exts + glfw_count);
   std::vector<const char*> layers;
   if (validation) {
@@ -110,6 +110,7 @@ GpuDevice::GpuDevice(GLFWwindow* window, bool validation) {
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
         vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
     if (create) create(instance_, &mci, nullptr, &messenger_);
+    std::fprintf(stderr, "gdmr-viewer: Vulkan validation layer on\n");
   }
 
   // --- surface ------------------------------------------------------------------------------------------------

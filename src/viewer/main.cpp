@@ -1,6 +1,6 @@
 // gdmr-viewer: watch Delaunay refinement run, one iteration per frame, drawn straight from the GPU's buffers.
-// Exit status: 0 done, 1 bad input file, 2 bad command line, 3 no display or no usable Vulkan device (a test
-// treats that as "skip"), 4 anything else.
+// Exit status, as the CLI's where they overlap: 0 done, 1 bad input file, 2 bad command line, 3 --check failed,
+// 4 anything else, 5 no display or no usable Vulkan device (a test treats that as "skip").
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
     return app.run();
   } catch (const EnvironmentError& e) {
     std::fprintf(stderr, "gdmr-viewer: %s\n", e.what());
-    return 3;
+    return 5;
   } catch (const InputError& e) {
     std::fprintf(stderr, "gdmr-viewer: %s\n", e.what());
     return 1;

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 
 #include "backends/vulkan/vk_backend.h"
+#include "check/checker.h"
 #include "io/poly_reader.h"
 #include "io/pslg_validate.h"
 #include "io/vtu_writer.h"
@@ -124,5 +126,46 @@ std::vector<std::string> Session::save_triangle(const std::string& base, const T
 }
 
 void Session::save_vtu(const std::string& path) { write_vtu(path, current_mesh(), &pslg_); }
+
+}  // namespace gdmr
+
+namespace gdmr {
+
+std::string Session::check(bool& ok) {
+  CheckOptions c;
+  c.pslg = &pslg_;
+  c.expected_area = initial_.domain_area;
+  const RefineOptions& r = settings_.refine;
+  // As the CLI: -Y/-YY may leave encroached subsegments, and a run that stopped early need not meet the bounds.
+  c.conforming = settings_.triangulate.conforming && r.no_boundary_steiner == 0;
+  const bool bounds = done() && report().stop == StopReason::kConverged && r.no_boundary_steiner == 0;
+  if (bounds) {
+    if (r.quality) {
+      c.min_angle_deg = r.min_angle_deg;
+      c.small_angle_deg = r.shell_angle_deg;
+    }
+    c.max_area = r.max_area;
+    c.regional_areas = r.regional_areas;
+  }
+  const CheckReport cr = check_mesh(current_mesh(), c);
+  ok = cr.ok;
+  if (!cr.ok) {
+    std::string text = "check FAILED: " + std::to_string(cr.num_errors) + " problems";
+    for (size_t i = 0; i < cr.errors.size() && i < 5; ++i) text += "\n  " + cr.errors[i];
+    return text;
+  }
+  std::string text = "check ok: valid, Delaunay";
+  if (c.conforming) text += " (conforming)";
+  text += ", conforms to the input, area as expected";
+  if (c.min_angle_deg > 0) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, ", every angle >= %g deg", c.min_angle_deg);
+    text += buf;
+    if (cr.exempt_triangles) text += " except " + std::to_string(cr.exempt_triangles) + " exempt";
+  }
+  if (c.max_area > 0 || c.regional_areas) text += ", area bounds met";
+  if (!bounds) text += " (bounds not checked: refinement has not converged)";
+  return text;
+}
 
 }  // namespace gdmr

@@ -75,6 +75,9 @@ class Session {
   // Writes the current mesh. The Vulkan backend's mesh is fetched first (the one download a save costs).
   std::vector<std::string> save_triangle(const std::string& base, const TriangleOutputOptions& o);
   void save_vtu(const std::string& path);
+  // The CLI's --check on the current mesh (check/checker.h): structure, Delaunay, conformity to the input, area,
+  // and the requested bounds once refinement has converged. Returns the verdict or the first problems.
+  std::string check(bool& ok);
 
  private:
   void start();  // new Refiner on a fresh copy of the initial mesh

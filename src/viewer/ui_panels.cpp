@@ -26,8 +26,7 @@ void file_section(UiState& ui, const Session& s, UiActions& act) {
   const bool enter = ImGui::InputText("##path", &ui.open_path, ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
   if ((ImGui::Button("Open", ImVec2(-1, 0)) || enter) && !ui.open_path.empty()) act.open = ui.open_path;
-  ImGui::TextDisabled("or drop a .poly/.node file onto the window,");
-  ImGui::TextDisabled("or pick a bundled one from the Assets menu");
+  ImGui::TextDisabled("or drop a .poly/.node here, or use Assets");
   if (s.loaded()) {
     ImGui::TextWrapped("%s", s.path().c_str());
     ImGui::Text("%zu vertices, %zu segments, %zu holes, %zu regions", s.pslg().points.size(),
@@ -113,15 +112,15 @@ void mesh_section(const Session& s, const MeshDigest& d) {
     ImGui::Text("worst angle %.2f deg, mean quality %.4f", d.min_angle_deg, d.mean_quality);
   const RefineReport& r = s.report();
   if (s.done()) {
-    ImGui::Text("final census: %llu poor, %llu exempt", (unsigned long long)r.final.poor,
-                (unsigned long long)r.final.exempt);
-    ImGui::Text("  worst non-exempt angle %.2f deg", ratio_to_angle(r.final.worst_ratio));
+    ImGui::Text("final census: %llu poor, %llu exempt, mean q %.4f", (unsigned long long)r.final.poor,
+                (unsigned long long)r.final.exempt, r.final.mean_quality);
   } else if (!r.per_iteration.empty()) {
+    // The census of the last classification, i.e. before that iteration's insertions.
     const IterationStats& it = r.per_iteration.back();
     if (it.segment_phase)
-      ImGui::Text("last iteration: encroached subsegments");
-    else
-      ImGui::Text("last census: %llu poor, worst angle %.2f deg", (unsigned long long)it.poor,
+      ImGui::Text("last iteration split encroached subsegments");
+    else if (it.poor)
+      ImGui::Text("last classify: %llu poor, worst %.2f deg", (unsigned long long)it.poor,
                   ratio_to_angle(it.worst_ratio));
   } else {
     ImGui::Text("initial census: %llu poor, mean quality %.4f", (unsigned long long)r.initial.poor,
@@ -150,8 +149,10 @@ void legend_section(const UiState& ui) {
     dl->AddText(ImVec2(std::clamp(x - tw / 2, p.x, p.x + w - tw), p.y + h + 1), IM_COL32(220, 220, 220, 255), label);
   }
   ImGui::Dummy(ImVec2(w, ImGui::GetTextLineHeight()));
-  ImGui::TextDisabled("fill: smallest angle of each triangle (degrees)");
-  if (ui.edit.refine.quality) ImGui::TextDisabled("bound: %.1f deg", ui.edit.refine.quality ? ui.edit.refine.min_angle_deg : 0);
+  if (ui.edit.refine.quality)
+    ImGui::TextDisabled("fill: each triangle's smallest angle; bound %.1f", ui.edit.refine.min_angle_deg);
+  else
+    ImGui::TextDisabled("fill: each triangle's smallest angle (degrees)");
   auto swatch = [&](ImU32 c, const char* text) {
     const ImVec2 q = ImGui::GetCursorScreenPos();
     const float r = ImGui::GetTextLineHeight() * 0.4f;
@@ -161,10 +162,19 @@ void legend_section(const UiState& ui) {
     ImGui::SameLine();
     ImGui::TextUnformatted(text);
   };
-  swatch(IM_COL32(0, 230, 255, 255), "encroached-subsegment split");
+  swatch(IM_COL32(0, 230, 255, 255), "segment split");
+  ImGui::SameLine();
   swatch(IM_COL32(255, 0, 255, 255), "circumcentre");
-  ImGui::TextDisabled("large: winner (inserted); small, faint: lost the MIS");
-  ImGui::TextDisabled("black: input segments");
+  ImGui::SameLine();
+  {
+    const ImVec2 q = ImGui::GetCursorScreenPos();
+    const float h = ImGui::GetTextLineHeight();
+    dl->AddRectFilled(ImVec2(q.x, q.y + 0.5f * h - 1.5f), ImVec2(q.x + 14, q.y + 0.5f * h + 1.5f), IM_COL32(0, 0, 0, 255));
+    ImGui::Dummy(ImVec2(16, h));
+    ImGui::SameLine();
+    ImGui::TextUnformatted("segment");
+  }
+  ImGui::TextDisabled("large: inserted, small: not picked by the MIS");
 }
 
 void histogram_section(const MeshDigest& d) {
@@ -172,7 +182,7 @@ void histogram_section(const MeshDigest& d) {
   for (uint32_t c : d.histogram) peak = std::max(peak, c);
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const ImVec2 p = ImGui::GetCursorScreenPos();
-  const float w = ImGui::GetContentRegionAvail().x, h = 90;
+  const float w = ImGui::GetContentRegionAvail().x, h = 72;
   dl->AddRectFilled(p, ImVec2(p.x + w, p.y + h), IM_COL32(30, 30, 34, 255));
   const float bw = w / kAngleBins;
   for (uint32_t b = 0; b < kAngleBins; ++b) {
@@ -187,8 +197,7 @@ void histogram_section(const MeshDigest& d) {
     const int b = std::clamp(int((ImGui::GetIO().MousePos.x - p.x) / bw), 0, int(kAngleBins) - 1);
     ImGui::SetTooltip("%d-%d deg: %u triangles", b, b + 1, d.histogram[b]);
   }
-  ImGui::TextDisabled("smallest angle per triangle, 0-60 deg, sqrt scale;");
-  ImGui::TextDisabled("computed on the GPU after every step");
+  ImGui::TextDisabled("triangles by smallest angle, sqrt scale (GPU)");
 }
 
 void timing_section(UiState& ui, const Session& s, const FrameStats& f) {
@@ -207,14 +216,17 @@ void timing_section(UiState& ui, const Session& s, const FrameStats& f) {
     if (!ms.empty()) std::snprintf(overlay, sizeof overlay, "last %.2f ms", ms.back());
     ImGui::PlotLines("##iter", ms.data(), static_cast<int>(ms.size()), 0, overlay, 0.0f, FLT_MAX,
                      ImVec2(ImGui::GetContentRegionAvail().x, 70));
-    ImGui::Text("refine total: classify %.0f, select %.0f, insert %.0f, flip %.0f ms", 1000 * r.seconds_classify,
+    ImGui::Text("%u iterations, %.0f ms in all:", r.iterations,
+                1000 * (r.seconds_classify + r.seconds_select + r.seconds_insert + r.seconds_flip));
+    ImGui::Text("  classify %.0f, select %.0f, insert %.0f, flip %.0f", 1000 * r.seconds_classify,
                 1000 * r.seconds_select, 1000 * r.seconds_insert, 1000 * r.seconds_flip);
   }
   char overlay[64] = "";
   if (!f.frame_ms.empty()) std::snprintf(overlay, sizeof overlay, "frame %.1f ms", f.frame_ms.back());
   ImGui::PlotLines("##frames", f.frame_ms.data(), static_cast<int>(f.frame_ms.size()), 0, overlay, 0.0f, FLT_MAX,
                    ImVec2(ImGui::GetContentRegionAvail().x, 50));
-  ImGui::Text("last step %.1f ms, digest %.1f ms, present: %s", f.step_ms, f.refresh_ms, f.present_mode);
+  ImGui::Text("last step %.1f ms, its digest %.1f ms", f.step_ms, f.refresh_ms);
+  ImGui::TextDisabled("frames above; present mode %s", f.present_mode);
 }
 
 void display_section(UiState& ui, UiActions& act) {
@@ -242,6 +254,12 @@ void save_section(UiState& ui, const Session& s, UiActions& act) {
   ImGui::InputText("##base", &ui.save_base);
   ImGui::SameLine();
   if (ImGui::Button("Triangle", ImVec2(-1, 0))) act.save_triangle = true;
+  // The CLI's output switches, as positive choices: -N/-E/-P clear .node/.ele/.poly.
+  ImGui::Checkbox(".node", &ui.save.write_node);
+  ImGui::SameLine();
+  ImGui::Checkbox(".ele", &ui.save.write_ele);
+  ImGui::SameLine();
+  ImGui::Checkbox(".poly", &ui.save.write_poly);
   ImGui::Checkbox("-z", &ui.save.zero_based);
   ImGui::SameLine();
   ImGui::Checkbox("-e", &ui.save.write_edges);
@@ -249,12 +267,11 @@ void save_section(UiState& ui, const Session& s, UiActions& act) {
   ImGui::Checkbox("-n", &ui.save.write_neigh);
   ImGui::SameLine();
   ImGui::Checkbox("-A", &ui.save.region_attributes);
-  ImGui::SameLine();
-  ImGui::Checkbox(".poly", &ui.save.write_poly);
   ImGui::SetNextItemWidth(-90);
   ImGui::InputText("##vtu", &ui.vtu_path);
   ImGui::SameLine();
   if (ImGui::Button("VTK .vtu", ImVec2(-1, 0))) act.save_vtu = true;
+  if (ImGui::Button("Check the mesh (--check)", ImVec2(-1, 0))) act.check = true;
   ImGui::EndDisabled();
   ImGui::SetNextItemWidth(-90);
   ImGui::InputText("##png", &ui.screenshot_path);

@@ -37,7 +37,7 @@ struct FrameStats {
 struct UiActions {
   std::string open;  // non-empty: open this file
   bool step = false, restart = false, fit = false;
-  bool save_triangle = false, save_vtu = false, screenshot = false;
+  bool save_triangle = false, save_vtu = false, screenshot = false, check = false;
 };
 
 void draw_ui(UiState& ui, const Session& s, const MeshDigest& d, const FrameStats& f, const std::string& device,

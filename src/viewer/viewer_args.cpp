@@ -109,8 +109,9 @@ ViewerArgs parse_viewer_args(const std::vector<std::string>& args) {
   v.save.region_attributes = o.region_attributes && o.pslg;
   v.vtu_path = o.vtu;
   v.notes = o.notes;
-  if (!o.svg.empty() || !o.png.empty() || !o.stats.empty() || o.check)
-    v.notes.push_back("--svg, --png, --stats and --check are the CLI's; the viewer ignores them (save from the UI)");
+  v.check = o.check;
+  if (!o.svg.empty() || !o.png.empty() || !o.stats.empty())
+    v.notes.push_back("--svg, --png and --stats are the CLI's; the viewer ignores them (save from the UI)");
   if (!v.screenshot.empty() && v.input.empty()) throw UsageError("--screenshot needs an input file");
   return v;
 }
@@ -137,7 +138,9 @@ gdmr switches (see gdmr -h and docs/CLI.md): -q[deg] -a[area] -D -c -Y -S[n] -z 
   --no-shells, --mean-quality Q, --max-iterations N, --output BASE (save name), --vtu FILE (save name).
   Without -q, -a, -D or --mean-quality the viewer refines with -q (20.7 degrees).
 Mouse: drag to pan, wheel to zoom toward the cursor. Keys: space run/pause, N step, R restart, F fit, W wireframe.
-Exit status: 0 done, 1 bad input file, 2 bad command line, 3 no display or no usable Vulkan device, 4 other error.
+  -C/--check checks the mesh after a --screenshot (also a button in the Save panel).
+Exit status: 0 done, 1 bad input file, 2 bad command line, 3 --check failed, 4 other error,
+  5 no display or no usable Vulkan device.
 )";
 }
 

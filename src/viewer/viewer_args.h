@@ -17,6 +17,7 @@ struct ViewerArgs {
   std::string save_base;          // --output, else the CLI's naming (input.1)
   std::string vtu_path;           // --vtu
   std::vector<std::string> notes; // switches the viewer accepts but does not act on, to be shown
+  bool check = false;             // -C/--check: in screenshot mode, check the mesh after the shot (exit 3 if bad)
 
   // Viewer options.
   std::string screenshot;         // --screenshot FILE: headless run, then save the window as PNG and exit

@@ -27,6 +27,7 @@ Window::Window(int width, int height, const std::string& title) {
   }
   glfwSetWindowUserPointer(window_, this);
   glfwSetDropCallback(window_, &Window::on_drop);
+  glfwSetKeyCallback(window_, &Window::on_key);  // installed before ImGui's, which calls it after its own
 }
 
 Window::~Window() {
@@ -50,6 +51,12 @@ void Window::wait_while_minimised() const {
 }
 
 std::vector<std::string> Window::take_drops() { return std::exchange(drops_, {}); }
+
+std::vector<int> Window::take_keys() { return std::exchange(keys_, {}); }
+
+void Window::on_key(GLFWwindow* w, int key, int, int action, int) {
+  if (action == GLFW_PRESS || action == GLFW_REPEAT) static_cast<Window*>(glfwGetWindowUserPointer(w))->keys_.push_back(key);
+}
 
 void Window::on_drop(GLFWwindow* w, int count, const char** paths) {
   auto* self = static_cast<Window*>(glfwGetWindowUserPointer(w));

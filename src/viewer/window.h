@@ -1,6 +1,7 @@
-// The GLFW window: creation without an OpenGL context (Vulkan draws into it), files dropped onto it, and whether
-// its framebuffer changed size. Mouse and keyboard go through Dear ImGui's GLFW backend (imgui_layer.h), which
-// tells the app whether the UI wants them.
+// The GLFW window: creation without an OpenGL context (Vulkan draws into it), files dropped onto it, key presses
+// (queued, so a tap shorter than a frame is not lost) and its framebuffer size. Mouse input goes through Dear
+// ImGui's GLFW backend (imgui_layer.h), which chains to the callbacks installed here and tells the app whether the
+// UI wants the mouse or keyboard.
 #pragma once
 #include <string>
 #include <utility>
@@ -27,11 +28,15 @@ class Window {
   void wait_while_minimised() const;
   // Paths dropped onto the window since the last call.
   std::vector<std::string> take_drops();
+  // GLFW_KEY_* codes pressed (or auto-repeated) since the last call.
+  std::vector<int> take_keys();
 
  private:
   static void on_drop(GLFWwindow* w, int count, const char** paths);
+  static void on_key(GLFWwindow* w, int key, int scancode, int action, int mods);
   GLFWwindow* window_ = nullptr;
   std::vector<std::string> drops_;
+  std::vector<int> keys_;
 };
 
 }  // namespace gdmr
