@@ -12,9 +12,7 @@
 namespace gdmr::bench {
 
 using Clock = std::chrono::steady_clock;
-inline double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
+inline double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // CPU time of the calling thread. Every benchmark here is single-threaded, so on a shared machine (other builds
 // running) this is the figure that does not depend on how often the scheduler ran someone else; wall time is
@@ -77,6 +75,17 @@ inline void append_csv(const std::string& path, const std::string& header, const
   }
   if (fresh) out << header << "\n";
   out << row << "\n";
+}
+
+// A CSV field, quoted (and inner quotes doubled) when it holds a comma, quote or newline.
+inline std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"') q += '"';
+    q += c;
+  }
+  return q + "\"";
 }
 
 // Fixed-precision number for CSV and markdown cells.

@@ -28,8 +28,8 @@ namespace gdmr::bench {
 namespace {
 
 struct Domain {
-  const char* file;   // assets/<file>.poly
-  const char* name;   // the paper's name
+  const char* file;  // assets/<file>.poly
+  const char* name;  // the paper's name
   // The paper's own figures (Tables 1 and 2: final triangles, serial ms), for side-by-side reading only.
   int paper_final_off, paper_final_on;
   double paper_ms_off, paper_ms_on, paper_initial_quality;
@@ -102,10 +102,14 @@ int main_impl(int argc, char** argv) {
       std::fprintf(stderr, "usage: bench_paper_table [--assets DIR] [--csv PATH] [--png-dir DIR] [--min-seconds S]\n");
       return 2;
     }
-    if (k == "--assets") assets = argv[++i];
-    else if (k == "--csv") csv = argv[++i];
-    else if (k == "--png-dir") png_dir = argv[++i];
-    else if (k == "--min-seconds") min_seconds = std::atof(argv[++i]);
+    if (k == "--assets")
+      assets = argv[++i];
+    else if (k == "--csv")
+      csv = argv[++i];
+    else if (k == "--png-dir")
+      png_dir = argv[++i];
+    else if (k == "--min-seconds")
+      min_seconds = std::atof(argv[++i]);
     else {
       std::fprintf(stderr, "unknown flag %s\n", k.c_str());
       return 2;
@@ -144,29 +148,28 @@ int main_impl(int argc, char** argv) {
       const int paper_final = c.shells ? d.paper_final_on : d.paper_final_off;
       const double paper_ms = c.shells ? d.paper_ms_on : d.paper_ms_off;
       std::printf("| %s | %s | %s | %u | %.4f | %u | %.4f | %.2f | %s | %u | %.3f | %d | %s | %d | %g |\n", d.name,
-                  c.stop, c.shells ? "on" : "off", init.mesh.num_triangles(), iq.mean_quality,
-                  o.mesh.num_triangles(), fq.mean_quality, fq.min_angle_deg, to_string(o.report.stop),
-                  o.report.iterations, o.median_ms, o.runs, cr.ok ? "ok" : "FAILED", paper_final, paper_ms);
+                  c.stop, c.shells ? "on" : "off", init.mesh.num_triangles(), iq.mean_quality, o.mesh.num_triangles(),
+                  fq.mean_quality, fq.min_angle_deg, to_string(o.report.stop), o.report.iterations, o.median_ms, o.runs,
+                  cr.ok ? "ok" : "FAILED", paper_final, paper_ms);
       std::fflush(stdout);
       if (!csv.empty()) {
         append_csv(csv,
                    "domain,file,stop,shells,initial_triangles,initial_mean_quality,triangulate_ms,final_triangles,"
                    "final_mean_quality,min_angle,stop_reason,iterations,steiner,refine_ms_median,runs,check,"
                    "paper_initial_triangles,paper_initial_quality,paper_final_triangles,paper_serial_ms,machine",
-                   std::string("\"") + d.name + "\"," + d.file + "," + c.stop + "," + (c.shells ? "1" : "0") + "," +
+                   csv_field(d.name) + "," + d.file + "," + c.stop + "," + (c.shells ? "1" : "0") + "," +
                        std::to_string(init.mesh.num_triangles()) + "," + sci(iq.mean_quality) + "," + sci(tri_ms) +
                        "," + std::to_string(o.mesh.num_triangles()) + "," + sci(fq.mean_quality) + "," +
                        sci(fq.min_angle_deg) + "," + to_string(o.report.stop) + "," +
                        std::to_string(o.report.iterations) + "," + std::to_string(o.report.steiner_points) + "," +
                        sci(o.median_ms) + "," + std::to_string(o.runs) + "," + (cr.ok ? "ok" : "FAILED") + "," +
                        std::to_string(d.paper_initial_triangles) + "," + sci(d.paper_initial_quality) + "," +
-                       std::to_string(paper_final) + "," + sci(paper_ms) + ",\"" + machine_name() + "\"");
+                       std::to_string(paper_final) + "," + sci(paper_ms) + "," + csv_field(machine_name()));
       }
       if (!png_dir.empty()) {
         SvgOptions so;
         so.width_px = 900;
-        write_png(png_dir + "/" + d.file + "_" + c.stop + (c.shells ? "_shells" : "_noshells") + ".png", o.mesh,
-                  so);
+        write_png(png_dir + "/" + d.file + "_" + c.stop + (c.shells ? "_shells" : "_noshells") + ".png", o.mesh, so);
       }
     }
   }

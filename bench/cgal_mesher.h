@@ -26,20 +26,20 @@ double equilateral_edge(double area);
 
 struct CgalMeshOptions {
   double min_angle_deg = 20.7;
-  double max_edge = 0;          // CGAL's size bound on edge length; 0 = none
-  double time_limit_s = 300;    // CPU seconds: CGAL has no termination guarantee above ~20.7 degrees
-  uint64_t max_vertices = 0;    // and/or after this many vertices (0 = no cap)
+  double max_edge = 0;        // CGAL's size bound on edge length; 0 = none
+  double time_limit_s = 300;  // CPU seconds: CGAL has no termination guarantee above ~20.7 degrees
+  uint64_t max_vertices = 0;  // and/or after this many vertices (0 = no cap)
 };
 
 struct CgalMeshResult {
-  Mesh mesh;                    // the in-domain triangles converted to gdmr's layout (points + tri_v only)
-  double seconds_insert = 0;    // wall time building the constrained Delaunay triangulation (vertices + constraints)
-  double seconds_mesh = 0;      // Delaunay_mesher_2: marking the domain from the seeds, then refinement
+  Mesh mesh;                  // the in-domain triangles converted to gdmr's layout (points + tri_v only)
+  double seconds_insert = 0;  // wall time building the constrained Delaunay triangulation (vertices + constraints)
+  double seconds_mesh = 0;    // Delaunay_mesher_2: marking the domain from the seeds, then refinement
   double cpu_insert = 0, cpu_mesh = 0;  // the same two phases in thread CPU time
-  uint64_t triangles = 0;       // faces in the domain
-  uint64_t vertices = 0;        // all vertices of the triangulation
-  bool finished = true;         // false when the time limit or vertex cap stopped the mesher
-  std::string status;           // "done", or what stopped it
+  uint64_t triangles = 0;               // faces in the domain
+  uint64_t vertices = 0;                // all vertices of the triangulation
+  bool finished = true;                 // false when the time limit or vertex cap stopped the mesher
+  std::string status;                   // "done", or what stopped it
 };
 
 // Inserts the PSLG's vertices and segments into a CGAL constrained Delaunay triangulation and refines it,

@@ -27,37 +27,43 @@ def read_csv(path):
         return list(csv.DictReader(f))
 
 
+def short_label(label):
+    """'q30 1M, CGAL edge matched to count' -> 'q30 1M\nequal count' (tick labels must stay narrow)."""
+    head = label.split(", ")[0]
+    return head + ("\nequal count" if "matched" in label else "\nequilateral edge")
+
+
 def plot_vs_cgal(rows, out):
     if not rows:
         return
-    labels = [r["label"].replace(", ", "\n") for r in rows]
-    x = range(len(rows))
+    labels = [short_label(r["label"]) for r in rows]
+    x = list(range(len(rows)))
     w = 0.38
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(13, 5.2))
-    g_pre = [float(r["gdmr_read_cpu_s"]) + float(r["gdmr_validate_cpu_s"]) + float(r["gdmr_triangulate_cpu_s"])
-             for r in rows]
-    g_ref = [float(r["gdmr_refine_cpu_s"]) for r in rows]
-    c_ins = [float(r["cgal_insert_cpu_s"]) for r in rows]
-    c_mesh = [float(r["cgal_mesh_cpu_s"]) for r in rows]
-    # Phase times are from the last repeat; the bar height is that run's phases, close to the median.
-    ax1.bar([i - w / 2 for i in x], g_pre, w, color="#9ecae1", label="gdmr read+validate+triangulate")
-    ax1.bar([i - w / 2 for i in x], g_ref, w, bottom=g_pre, color="#3182bd", label="gdmr refine (serial)")
-    ax1.bar([i + w / 2 for i in x], c_ins, w, color="#fdae6b", label="CGAL insert constraints")
-    ax1.bar([i + w / 2 for i in x], c_mesh, w, bottom=c_ins, color="#e6550d", label="CGAL Delaunay_mesher_2")
-    ax1.set_xticks(list(x))
-    ax1.set_xticklabels(labels, fontsize=7)
-    ax1.set_ylabel("CPU seconds (one thread)")
-    ax1.set_title("End-to-end time, Lake Superior")
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(14, 5.4))
+    # Bars: median CPU seconds over the repeats; black ticks: the fastest repeat.
+    g_med = [float(r["gdmr_cpu_s"]) for r in rows]
+    c_med = [float(r["cgal_cpu_s"]) for r in rows]
+    ax1.bar([i - w / 2 for i in x], g_med, w, color="#3182bd", label="gdmr serial: read+validate+triangulate+refine")
+    ax1.bar([i + w / 2 for i in x], c_med, w, color="#e6550d", label="CGAL 5.5: insert constraints + Delaunay_mesher_2")
+    ax1.plot([i - w / 2 for i in x], [float(r["gdmr_cpu_min_s"]) for r in rows], "_", color="black", ms=14)
+    ax1.plot([i + w / 2 for i in x], [float(r["cgal_cpu_min_s"]) for r in rows], "_", color="black", ms=14,
+             label="fastest repeat")
+    for i, r in enumerate(rows):
+        ax1.text(i, max(g_med[i], c_med[i]), "x%.2f" % float(r["time_ratio"]), ha="center", va="bottom", fontsize=7)
+    ax1.set_xticks(x)
+    ax1.set_xticklabels(labels, fontsize=7, rotation=25, ha="right")
+    ax1.set_ylabel("CPU seconds (one thread), median of %s" % rows[0]["repeat"])
+    ax1.set_title("End to end, Lake Superior (label: time gdmr / CGAL)")
     ax1.legend(fontsize=8)
     g_tps = [float(r["gdmr_tri_per_cpu_s"]) * 1e-6 for r in rows]
     c_tps = [float(r["cgal_tri_per_cpu_s"]) * 1e-6 for r in rows]
     ax2.bar([i - w / 2 for i in x], g_tps, w, color="#3182bd", label="gdmr serial")
     ax2.bar([i + w / 2 for i in x], c_tps, w, color="#e6550d", label="CGAL 5.5")
     for i, r in enumerate(rows):
-        ax2.text(i - w / 2, g_tps[i], "%.0fk" % (int(r["gdmr_triangles"]) / 1e3), ha="center", va="bottom", fontsize=7)
-        ax2.text(i + w / 2, c_tps[i], "%.0fk" % (int(r["cgal_triangles"]) / 1e3), ha="center", va="bottom", fontsize=7)
-    ax2.set_xticks(list(x))
-    ax2.set_xticklabels(labels, fontsize=7)
+        ax2.text(i - w / 2, g_tps[i], "%.0fk" % (int(r["gdmr_triangles"]) / 1e3), ha="center", va="bottom", fontsize=6)
+        ax2.text(i + w / 2, c_tps[i], "%.0fk" % (int(r["cgal_triangles"]) / 1e3), ha="center", va="bottom", fontsize=6)
+    ax2.set_xticks(x)
+    ax2.set_xticklabels(labels, fontsize=7, rotation=25, ha="right")
     ax2.set_ylabel("million triangles per CPU second")
     ax2.set_title("Throughput (bar labels: triangles produced)")
     ax2.legend(fontsize=8)

@@ -8,13 +8,16 @@
 # then bench/plot.py draws docs/img/*.png.
 #
 #   bench/run_benchmarks.sh [--quick]     (--quick: one repeat, skips the 1M-triangle runs)
-# Environment: BUILD_DIR (default build-bench), REPEAT (default 3), CGAL_LIMIT_S (default 300 CPU seconds).
+# Environment: BUILD_DIR (default build-bench), REPEAT (default 3), CGAL_LIMIT_S (default 300 CPU seconds),
+# QUIET_WAIT_S (default 600): before each benchmark, wait up to this long for other processes to use less than
+# half a core (on a shared 2-core machine a concurrent build slows even the CPU time of a run by ~50%).
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 BUILD_DIR="${BUILD_DIR:-$ROOT/build-bench}"
 RESULTS="$ROOT/bench/results"
 REPEAT="${REPEAT:-3}"
 CGAL_LIMIT_S="${CGAL_LIMIT_S:-300}"
+QUIET_WAIT_S="${QUIET_WAIT_S:-600}"
 QUICK=0
 if [ "${1:-}" = "--quick" ]; then QUICK=1; REPEAT=1; fi
 
@@ -35,7 +38,27 @@ rm -f "$RESULTS"/*.csv "$RESULTS"/*.md "$RESULTS"/meshes/*.png
 } > "$RESULTS/run_info.txt"
 cat "$RESULTS/run_info.txt"
 
+# Cores kept busy by everything on the machine over the next second (from /proc/stat).
+busy_cores() {
+  local a b
+  a=($(head -1 /proc/stat)); sleep 1; b=($(head -1 /proc/stat))
+  awk -v n="$(nproc)" -v ai="${a[4]}" -v bi="${b[4]}" -v at="$(( ${a[1]}+${a[2]}+${a[3]}+${a[4]}+${a[5]}+${a[6]}+${a[7]} ))" \
+      -v bt="$(( ${b[1]}+${b[2]}+${b[3]}+${b[4]}+${b[5]}+${b[6]}+${b[7]} ))" \
+      'BEGIN { d = bt - at; printf "%.2f", (d > 0 ? n * (1 - (bi - ai) / d) : 0) }'
+}
+# wait_quiet WHAT: waits (up to QUIET_WAIT_S) until the machine is nearly idle, and logs what it found.
+wait_quiet() {
+  local waited=0 busy
+  while :; do
+    busy=$(busy_cores)
+    if awk -v b="$busy" 'BEGIN { exit !(b < 0.5) }' || [ $waited -ge "$QUIET_WAIT_S" ]; then break; fi
+    sleep 4; waited=$((waited + 5))
+  done
+  echo "$1: started after waiting ${waited}s, other load $busy cores" >> "$RESULTS/run_info.txt"
+}
+
 echo "== paper tables =="
+wait_quiet "paper tables"
 "$PT" --csv "$RESULTS/paper_table.csv" --png-dir "$RESULTS/meshes" | tee "$RESULTS/paper_table.md"
 
 echo "== gdmr serial vs CGAL =="
@@ -60,6 +83,7 @@ vs() {
     if [ $tries -gt 1 ] && awk -v f="$fallback" -v a="$angle" 'BEGIN { exit !(f >= a) }'; then continue; fi
     cgal_angle="$fallback"
     rm -f "$tmp"
+    wait_quiet "$label (CGAL at $cgal_angle)"
     "$VS" --input "$LAKE" --angle "$angle" --cgal-angle "$cgal_angle" --area "$area" --repeat "$REPEAT" \
       --cgal-limit-s "$CGAL_LIMIT_S" --label "$label" --csv "$tmp" "${header[@]}" "$@" | tee -a "$RESULTS/vs_cgal.md"
     header=()
@@ -69,6 +93,7 @@ vs() {
     echo "(CGAL did not finish at $cgal_angle degrees; trying a lower CGAL angle)"
     rm -f "$RESULTS/iterations.csv"  # gdmr's per-iteration log is rewritten by the re-run
   done
+  rm -f "$tmp"
 }
 vs "q30 250k, CGAL edge = equilateral" 30 $AREA_250K
 vs "q30 250k, CGAL edge matched to count" 30 $AREA_250K --match-count
