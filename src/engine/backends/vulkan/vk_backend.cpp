@@ -69,6 +69,9 @@ class VulkanBackend final : public VulkanBackendApi {
     flip_apply_ = make("flip_apply");
     flip_link_ = make("flip_link");
     if (opt.profile) profiler_ = std::make_unique<Profiler>(*ctx_, 4096);
+    // Candidates and footprints come back every iteration (hundreds of MiB at tens of millions of triangles):
+    // a larger staging buffer on a real GPU means fewer chunked submits per download.
+    if (!ctx_->is_cpu()) ctx_->set_staging_bytes(VkDeviceSize(256) << 20);
   }
 
   std::string name() const override { return "vulkan (" + ctx_->device_name() + ")"; }
