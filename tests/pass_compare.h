@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdlib>
 #include <map>
 #include <set>
 #include <string>
@@ -40,9 +41,16 @@ inline std::string pass_case_name(const ::testing::TestParamInfo<PassCase>& i) {
   return n.substr(0, n.find('.'));
 }
 
+// The assets folder: $GDMR_ASSETS_DIR when set (a test binary run from another checkout, as on a GPU machine),
+// else the source tree's.
+inline std::string assets_dir() {
+  const char* env = std::getenv("GDMR_ASSETS_DIR");
+  return env && *env ? env : GDMR_ASSETS_DIR;
+}
+
 // A mesh part-way through refinement, made by the serial reference; `opt` is set to the case's options.
 inline Mesh intermediate_mesh(const PassCase& c, RefineOptions& opt) {
-  Pslg p = read_pslg(std::string(GDMR_ASSETS_DIR) + "/" + c.asset);
+  Pslg p = read_pslg(assets_dir() + "/" + c.asset);
   std::vector<std::string> warnings;
   validate_pslg(p, warnings);
   InitialTriangulation init = triangulate(p, {});

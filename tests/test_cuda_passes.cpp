@@ -156,7 +156,7 @@ class CudaRefine : public ::testing::TestWithParam<RefineCase> {};
 TEST_P(CudaRefine, ConvergesLikeTheReference) {
   GDMR_REQUIRE_CUDA(gpu);
   const RefineCase& rc = GetParam();
-  Pslg pslg = read_pslg(std::string(GDMR_ASSETS_DIR) + "/" + rc.asset);
+  Pslg pslg = read_pslg(assets_dir() + "/" + rc.asset);
   std::vector<std::string> warnings;
   validate_pslg(pslg, warnings);
   const InitialTriangulation init = triangulate(pslg, {});
