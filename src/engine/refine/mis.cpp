@@ -1,5 +1,6 @@
 #include "refine/mis.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace gdmr {
@@ -45,8 +46,16 @@ const std::vector<uint32_t>& HostMis::select(const CandidateSet& set, uint32_t n
     order_[i] = static_cast<uint32_t>(i);
   }
   // LSD radix sort, least significant digit first, each pass stable: O(n) where a comparison sort was the
-  // selector's bottleneck at millions of candidates.
-  for (int d = 0; d < 6; ++d) radix_pass(keys_, order_, tmp_, d);
+  // selector's bottleneck at millions of candidates. Its 2^16-bucket passes cost a fixed ~0.1 ms, so small sets
+  // take a comparison sort on the same key (the order is total, so both give the same result).
+  if (n < 4096) {
+    std::sort(order_.begin(), order_.end(), [&](uint32_t a, uint32_t b) {
+      const SortKey &x = keys_[a], &y = keys_[b];
+      return x.hi != y.hi ? x.hi < y.hi : x.lo < y.lo;
+    });
+  } else {
+    for (int d = 0; d < 6; ++d) radix_pass(keys_, order_, tmp_, d);
+  }
   winners_.clear();
   for (uint32_t c : order_) {
     const Candidate& k = set.cands[c];
