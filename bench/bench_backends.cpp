@@ -55,8 +55,10 @@ std::unique_ptr<Backend> make(const std::string& name, std::string& device) {
 #endif
 #ifdef GDMR_HAVE_CUDA
   if (name == "cuda") {
-    auto b = make_cuda_backend();
-    device = b->name();
+    CudaBackendOptions o;
+    o.profile = true;
+    auto b = make_cuda_backend_api(o);
+    device = b->device_name();
     return b;
   }
 #endif
@@ -68,6 +70,15 @@ std::string profile_of(Backend& b) {
 #ifdef GDMR_HAVE_VULKAN
   if (auto* v = dynamic_cast<VulkanBackendApi*>(&b)) {
     for (const PassProfile& p : v->profile()) {
+      char line[128];
+      std::snprintf(line, sizeof line, "%s %.1f ms (%llu); ", p.name.c_str(), p.ms, (unsigned long long)p.dispatches);
+      s << line;
+    }
+  }
+#endif
+#ifdef GDMR_HAVE_CUDA
+  if (auto* c = dynamic_cast<CudaBackendApi*>(&b)) {
+    for (const CudaPassProfile& p : c->profile()) {
       char line[128];
       std::snprintf(line, sizeof line, "%s %.1f ms (%llu); ", p.name.c_str(), p.ms, (unsigned long long)p.dispatches);
       s << line;
@@ -106,6 +117,9 @@ Row run_gdmr(const std::string& name, const std::string& input, double angle, do
   row.profile = profile_of(*backend);
 #ifdef GDMR_HAVE_VULKAN
   if (auto* v = dynamic_cast<VulkanBackendApi*>(backend.get())) row.device_bytes = v->device_bytes();
+#endif
+#ifdef GDMR_HAVE_CUDA
+  if (auto* c = dynamic_cast<CudaBackendApi*>(backend.get())) row.device_bytes = c->device_bytes();
 #endif
   row.status = to_string(rep.stop);
   if (check) {

@@ -16,6 +16,9 @@
 #ifdef GDMR_HAVE_VULKAN
 #include "vk_test_support.h"
 #endif
+#ifdef GDMR_HAVE_CUDA
+#include "backends/cuda/cuda_backend.h"
+#endif
 
 namespace gdmr {
 
@@ -26,8 +29,27 @@ inline std::vector<std::string> test_backends() {
 #ifdef GDMR_HAVE_VULKAN
   b.push_back("vulkan");
 #endif
+#ifdef GDMR_HAVE_CUDA
+  b.push_back("cuda");
+#endif
   return b;
 }
+
+#ifdef GDMR_HAVE_CUDA
+// One CUDA backend per test process (nullptr without an NVIDIA GPU), reused like the Vulkan one.
+inline Backend* shared_cuda_backend() {
+  static std::unique_ptr<Backend> backend;
+  static bool tried = false;
+  if (!tried) {
+    tried = true;
+    try {
+      backend = make_cuda_backend();
+    } catch (const std::exception&) {
+    }
+  }
+  return backend.get();
+}
+#endif
 
 // A backend that is not ours to delete: the shared GPU backend is reused across tests (creating its pipelines
 // costs seconds on lavapipe); Backend::load() resets it for every run.
@@ -51,6 +73,12 @@ inline BackendHandle make_test_backend(const std::string& name) {
 #ifdef GDMR_HAVE_VULKAN
   if (name == "vulkan") {
     h.backend = shared_vulkan_backend();
+    return h;
+  }
+#endif
+#ifdef GDMR_HAVE_CUDA
+  if (name == "cuda") {
+    h.backend = shared_cuda_backend();
     return h;
   }
 #endif

@@ -44,7 +44,10 @@ std::unique_ptr<Backend> make_vulkan(const BackendRequest& req, bool hardware_on
 std::unique_ptr<Backend> make_cuda(const BackendRequest& req, std::string& why_not) {
 #ifdef GDMR_HAVE_CUDA
   try {
-    return make_cuda_backend(req.device);
+    CudaBackendOptions o;
+    o.device = req.device;
+    o.profile = req.profile;
+    return make_cuda_backend_api(o);
   } catch (const std::exception& e) {
     why_not = std::string("cuda: ") + e.what();
     return nullptr;
@@ -83,6 +86,18 @@ std::string backend_profile_text(const Backend& b) {
       out += line;
     }
     std::snprintf(line, sizeof line, "  device memory held: %.1f MiB\n", v->device_bytes() / 1048576.0);
+    out += line;
+  }
+#endif
+#ifdef GDMR_HAVE_CUDA
+  if (auto* c = dynamic_cast<const CudaBackendApi*>(&b)) {
+    char line[160];
+    for (const CudaPassProfile& p : c->profile()) {
+      std::snprintf(line, sizeof line, "  %-20s %10.3f ms  %8llu launches\n", p.name.c_str(), p.ms,
+                    static_cast<unsigned long long>(p.dispatches));
+      out += line;
+    }
+    std::snprintf(line, sizeof line, "  device memory held: %.1f MiB\n", c->device_bytes() / 1048576.0);
     out += line;
   }
 #endif
