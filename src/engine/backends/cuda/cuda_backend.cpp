@@ -19,6 +19,7 @@
 #include "backends/cuda/cuda_pass.h"
 #include "backends/cuda/cuda_profiler.h"
 #include "core/error.h"
+#include "refine/gpu_host.h"
 #include "refine/segment_rules.h"
 
 namespace gdmr {
@@ -61,10 +62,7 @@ constexpr BufferSpec kSpecs[GDMR_NUM_BUFFERS] = {
     {"work_out", 4, Per::kFixed},        {"work_flag", 4, Per::kFixed},
 };
 
-struct Counters {
-  uint32_t v[GDMR_NUM_COUNTERS];
-  uint64_t qsum() const { return uint64_t(v[GDMR_CNT_QSUM_LO]) | (uint64_t(v[GDMR_CNT_QSUM_HI]) << 32); }
-};
+using Counters = GpuCounters;
 
 [[noreturn]] void no_gpu(cudaError_t err) {
   throw std::runtime_error(std::string("CUDA backend needs an NVIDIA GPU: ") + cudaGetErrorString(err));
@@ -167,16 +165,8 @@ class CudaBackend final : public CudaBackendApi {
 
   void insert(const CandidateSet& set, std::span<const uint32_t> winners) override {
     if (winners.empty()) return;
-    // Slots in the serial reference's order: vertex nv + k, triangles appended winner by winner.
-    std::vector<uint32_t> rec(4 * winners.size());
-    uint32_t nt = nt_;
-    for (size_t k = 0; k < winners.size(); ++k) {
-      rec[4 * k] = winners[k];
-      rec[4 * k + 1] = nv_ + static_cast<uint32_t>(k);
-      rec[4 * k + 2] = nt;
-      rec[4 * k + 3] = 0;
-      nt += set.cands[winners[k]].new_triangles;
-    }
+    std::vector<uint32_t> rec;
+    const uint32_t nt = winner_records(set, winners, nv_, nt_, rec);
     const uint32_t w = static_cast<uint32_t>(winners.size());
     reserve(nv_ + w, nt);
     ensure(GDMR_BUF_WINNERS, rec.size() * 4);
@@ -191,7 +181,7 @@ class CudaBackend final : public CudaBackendApi {
     nv_ += w;
     nt_ = nt;
     const Counters c = read_counters();
-    check_overflow(c, "insert");
+    c.check_work_list("insert");
     swap_work(c.v[GDMR_CNT_WORK_OUT]);
   }
 
@@ -208,7 +198,7 @@ class CudaBackend final : public CudaBackendApi {
       run(Kernel::kFlipApply, a);
       run(Kernel::kFlipLink, a);
       const Counters c = read_counters();
-      check_overflow(c, "flip");
+      c.check_work_list("flip");
       flips += c.v[GDMR_CNT_FLIPS];
       if (c.v[GDMR_CNT_FLIPPABLE] == 0) {
         work_count_ = 0;
@@ -298,9 +288,6 @@ class CudaBackend final : public CudaBackendApi {
     if (profiler_) profiler_->collect(profile_);
     return c;
   }
-  static void check_overflow(const Counters& c, const char* pass) {
-    if (c.v[GDMR_CNT_OVERFLOW] & 4u) throw std::logic_error(std::string(pass) + ": flip work list overflowed its capacity");
-  }
 
   // Runs a classify pass (kCount: none, the census only), re-running it after growing the candidate pools when
   // they overflowed, and downloads the candidates and their footprints into `out`. With `with_census`, the census
@@ -313,36 +300,21 @@ class CudaBackend final : public CudaBackendApi {
       if (with_census) run(Kernel::kCensus, a);
       if (pass != Kernel::kCount) run(pass, a);
       const Counters c = read_counters();
-      if (c.v[GDMR_CNT_OVERFLOW] & 1u) {
+      if (c.pools_overflowed()) {
         ensure(GDMR_BUF_CANDS, size_t(56) * c.v[GDMR_CNT_CANDS] + 56);
         ensure(GDMR_BUF_FOOTPRINT, size_t(4) * c.v[GDMR_CNT_FOOTPRINT] + 4);
         continue;
       }
-      if (out && c.v[GDMR_CNT_CANDS]) {
-        const size_t n0 = out->cands.size(), f0 = out->footprint.size();
-        out->cands.resize(n0 + c.v[GDMR_CNT_CANDS]);
-        out->footprint.resize(f0 + c.v[GDMR_CNT_FOOTPRINT]);
-        buf_[GDMR_BUF_CANDS].download(std::span<Candidate>(out->cands.data() + n0, c.v[GDMR_CNT_CANDS]));
-        buf_[GDMR_BUF_FOOTPRINT].download(std::span<uint32_t>(out->footprint.data() + f0, c.v[GDMR_CNT_FOOTPRINT]));
-        if (f0)
-          for (size_t i = n0; i < out->cands.size(); ++i) out->cands[i].fp_begin += static_cast<uint32_t>(f0);
-      }
+      if (out)
+        append_candidates(*out, c, [&](std::span<Candidate> cands, std::span<uint32_t> fp) {
+          buf_[GDMR_BUF_CANDS].download(cands);
+          buf_[GDMR_BUF_FOOTPRINT].download(fp);
+        });
       return c;
     }
   }
 
-  TriangleCensus census_of(const Counters& c) const {
-    TriangleCensus cs;
-    cs.triangles = nt_;
-    cs.poor = c.v[GDMR_CNT_POOR];
-    cs.exempt = c.v[GDMR_CNT_EXEMPT];
-    cs.rejected = c.v[GDMR_CNT_REJECTED];
-    float worst;
-    std::memcpy(&worst, &c.v[GDMR_CNT_WORST_RATIO], 4);
-    cs.worst_ratio = worst;
-    cs.mean_quality = nt_ ? double(c.qsum()) / GDMR_QUALITY_SCALE / nt_ : 0;
-    return cs;
-  }
+  TriangleCensus census_of(const Counters& c) const { return census_from_counters(c, nt_); }
 
   int device_ = 0;
   cudaDeviceProp prop_{};
