@@ -2,6 +2,8 @@
 // in a fresh temporary directory, and checks exit statuses, messages and the files it writes (read back with the
 // engine's own reader, so counts and bounds are verified on what actually landed on disk).
 #include <gtest/gtest.h>
+
+#include "file_records.h"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -24,27 +26,8 @@ namespace fs = std::filesystem;
 const std::string kAssets = GDMR_ASSETS_DIR;
 const std::string kData = GDMR_TEST_DATA_DIR;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
-// Records of a Triangle-style file: whitespace-separated tokens per line, comments and blank lines dropped.
-std::vector<std::vector<std::string>> records(const fs::path& p) {
-  std::vector<std::vector<std::string>> out;
-  std::istringstream in(slurp(p));
-  std::string line;
-  while (std::getline(in, line)) {
-    line = line.substr(0, line.find('#'));
-    std::istringstream ls(line);
-    std::vector<std::string> r;
-    for (std::string tok; ls >> tok;) r.push_back(tok);
-    if (!r.empty()) out.push_back(r);
-  }
-  return out;
-}
+std::string slurp(const std::string& p) { return testing_files::slurp(p); }
+std::vector<std::vector<std::string>> records(const std::string& p) { return testing_files::records(p); }
 
 // The first number of a file's header line: the item count of .node, .ele, .edge and .neigh files.
 long header_count(const fs::path& p) {

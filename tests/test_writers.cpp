@@ -1,5 +1,7 @@
 // Output formats: Triangle files, VTU, SVG, PNG and the stats JSON, written from hand-built meshes and read back.
 #include <gtest/gtest.h>
+
+#include "file_records.h"
 #include <unistd.h>
 
 #include <array>
@@ -44,27 +46,8 @@ class WritersTest : public ::testing::Test {
   fs::path dir_;
 };
 
-std::string slurp(const std::string& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
-// Records of a Triangle-style file: lines split into tokens, comments and blank lines dropped.
-std::vector<std::vector<std::string>> records(const std::string& p) {
-  std::vector<std::vector<std::string>> out;
-  std::istringstream in(slurp(p));
-  std::string line;
-  while (std::getline(in, line)) {
-    line = line.substr(0, line.find('#'));
-    std::istringstream ls(line);
-    std::vector<std::string> tok;
-    for (std::string t; ls >> t;) tok.push_back(t);
-    if (!tok.empty()) out.push_back(tok);
-  }
-  return out;
-}
+std::string slurp(const std::string& p) { return testing_files::slurp(p); }
+std::vector<std::vector<std::string>> records(const std::string& p) { return testing_files::records(p); }
 
 size_t count(const std::string& hay, const std::string& needle) {
   size_t n = 0;
