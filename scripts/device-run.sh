@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# One call on a GPU machine: the GPU test suites, then the issue's benchmark (Lake Superior -q30 at about 1.6M,
+# 4M and 16M triangles: serial, Vulkan, CUDA and CGAL side by side, end to end, with the per-pass profile).
+# Results go to $OUT (or out/device). Expects .devbin/ from scripts/make-device-bundle.sh and, where the machine
+# has no Vulkan loader, the loader packages in .gl/.
+set -uo pipefail
+cd "$(dirname "$0")/.."
+out="${OUT:-out/device}"
+mkdir -p "$out"
+if [ -d .gl ] && ! ldconfig -p | grep -q libvulkan; then
+  for f in .gl/*.deb; do dpkg -x "$f" /; done
+  ldconfig
+fi
+export LD_LIBRARY_PATH="$PWD/.devbin/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+export GDMR_ASSETS_DIR="$PWD/assets"
+if ! ./.devbin/gdmr --list-devices | grep -qi nvidia && [ -f /usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json ]; then
+  export VK_DRIVER_FILES=/usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json
+fi
+nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | tee "$out/gpu.txt"
+./.devbin/gdmr --list-devices | tee -a "$out/gpu.txt"
+# Most tests find assets/ and tests/data/ through the absolute source path compiled into the binary (the dev
+# machines build in /work/main): make that path resolve on this machine too.
+baked=/work/main
+if [ ! -e "$baked/assets" ]; then mkdir -p "$(dirname "$baked")" && ln -sfn "$PWD" "$baked"; fi
+timeout "${GDMR_TEST_SECONDS:-200}" ./.devbin/gdmr_tests --gtest_filter='*vulkan*:*Vk*:*cuda*:*Cuda*' > "$out/gpu_tests.log" 2>&1
+grep -E "FAILED|PASSED|SKIPPED" "$out/gpu_tests.log" | tail -20
+timeout "${GDMR_BENCH_SECONDS:-360}" ./.devbin/bench_backends assets/lake_superior.poly 30 0.08 0.032 0.008 \
+  --backends vulkan,cuda,cpu --cgal-max-triangles 5000000 --csv "$out/backends.csv" | tee "$out/backends.md"
