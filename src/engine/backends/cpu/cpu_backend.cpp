@@ -78,10 +78,8 @@ class CpuBackend final : public Backend {
  private:
   void next_round() {
     const size_t n = m_->num_triangles();
-    if (stamp_.size() < n) stamp_.resize(n + n / 2, 0);
     if (split_stamp_.size() < 4 * n) split_stamp_.resize(6 * n, 0);
     if (++round_ == 0) {
-      std::fill(stamp_.begin(), stamp_.end(), 0);
       std::fill(split_stamp_.begin(), split_stamp_.end(), 0);
       round_ = 1;
     }
@@ -222,7 +220,7 @@ class CpuBackend final : public Backend {
   std::vector<uint32_t> flags_;
   double ratio_bound2_ = INFINITY;
   std::vector<uint32_t> dirty_;
-  std::vector<uint32_t> stamp_, split_stamp_, cavity_stamp_, enc_;
+  std::vector<uint32_t> split_stamp_, cavity_stamp_, enc_;  // per edge slot / per triangle round stamps
   uint32_t round_ = 0, cavity_round_ = 0;
 };
 

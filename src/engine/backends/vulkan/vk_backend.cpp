@@ -76,8 +76,6 @@ class VulkanBackend final : public VulkanBackendApi {
   const VkContext& context() const override { return *ctx_; }
 
   void load(Mesh& mesh, const RefineOptions& opt) override {
-    host_ = &mesh;
-    opt_refine_ = opt;
     nv_ = mesh.num_vertices();
     nt_ = mesh.num_triangles();
     ns_ = static_cast<uint32_t>(mesh.segments.size());
@@ -258,12 +256,21 @@ class VulkanBackend final : public VulkanBackendApi {
     work_count_ = count;
   }
 
+  // Records `body` into one submit and waits. A device loss or other Vulkan failure is re-thrown naming the
+  // passes of that submit, so the user learns which pass failed.
   template <class F>
   void record(F&& body) {
-    ctx_->submit_and_wait([&](VkCommandBuffer cmd) {
-      if (profiler_) profiler_->reset(cmd);
-      body(cmd);
-    });
+    passes_in_submit_.clear();
+    try {
+      ctx_->submit_and_wait([&](VkCommandBuffer cmd) {
+        if (profiler_) profiler_->reset(cmd);
+        body(cmd);
+      });
+    } catch (const DeviceLostError& e) {
+      throw DeviceLostError(std::string(e.what()) + " [during pass " + passes_in_submit_ + "]", e.result());
+    } catch (const VulkanError& e) {
+      throw VulkanError(std::string(e.what()) + " [during pass " + passes_in_submit_ + "]", e.result());
+    }
     if (!profiler_) return;
     for (const auto& e : profiler_->results()) {
       PassProfile& p = profile_[e.name];
@@ -278,6 +285,7 @@ class VulkanBackend final : public VulkanBackendApi {
   }
   void dispatch(VkCommandBuffer cmd, ComputePipeline& pipe, const char* name, const PassParams& p) {
     if (p.n == 0) return;
+    passes_in_submit_ += (passes_in_submit_.empty() ? "" : ", ") + std::string(name);
     if (profiler_) profiler_->begin(cmd, name);
     pipe.push(cmd, p);
     pipe.dispatch(cmd, pipe.groups_for(p.n));
@@ -321,18 +329,17 @@ class VulkanBackend final : public VulkanBackendApi {
   TriangleCensus census_of(const Counters& c) const { return census_from_counters(c, nt_); }
 
   VulkanBackendOptions opt_;
-  RefineOptions opt_refine_;
   std::unique_ptr<VkContext> owned_ctx_;
   VkContext* ctx_ = nullptr;
   std::unique_ptr<ComputePipeline> classify_segments_, classify_triangles_, census_, insert_, insert_link_, flip_mark_,
       flip_apply_, flip_link_;
   std::unique_ptr<Profiler> profiler_;
   std::map<std::string, PassProfile> profile_;
+  std::string passes_in_submit_;  // names of the passes recorded in the current submit, for error messages
   VkBufferBox buf_[GDMR_NUM_BUFFERS];
   VkBufferBox table_;
   bool table_dirty_ = true;
   PassParams params_;
-  Mesh* host_ = nullptr;
   uint32_t nv_ = 0, nt_ = 0, ns_ = 0, epoch_ = 0, work_count_ = 0;
 };
 
