@@ -15,8 +15,14 @@ option(GDMR_BUILD_BENCH "Build the benchmarks (needs CGAL's mesher, always prese
 option(GDMR_WITH_VULKAN "Build the Vulkan compute backend" ON)
 option(GDMR_WITH_VIEWER "Build the GLFW + ImGui viewer" ON)
 option(GDMR_WITH_CUDA "Build the CUDA backend when nvcc is found" ON)
+option(GDMR_BUILD_FUZZERS "Build the libFuzzer targets (clang; scripts/run-fuzzers.sh)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
+if(GDMR_BUILD_FUZZERS)
+  # Everything instrumented for coverage-guided fuzzing, with AddressSanitizer and UBSan (abort on any report).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(CGAL REQUIRED)
 
@@ -46,6 +52,9 @@ if(GDMR_WITH_CUDA)
   endif()
 endif()
 add_subdirectory(src/cli)
+if(GDMR_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+endif()
 if(GDMR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -178,6 +178,19 @@ InitialTriangulation triangulate(const Pslg& pslg, const TriangulateOptions& opt
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
     if (f->info().side == Side::kIn) f->info().id = n++;
   if (n == 0) throw InputError(where({pslg.source, 0}) + ": the domain is empty: the boundary and holes leave no triangle");
+
+  // A segment with the exterior or a hole on both sides cannot be part of the mesh: refuse it rather than drop it
+  // silently (it would be missing from the output, and the user drew it for a reason).
+  for (auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e) {
+    if (!cdt.is_constrained(*e)) continue;
+    const Fh f = e->first, g = f->neighbor(e->second);
+    if (f->info().side == Side::kIn || g->info().side == Side::kIn) continue;
+    const uint32_t a = f->vertex(Cdt::cw(e->second))->info(), b = f->vertex(Cdt::ccw(e->second))->info();
+    const uint32_t sid = seg_of_edge.at(edge_key(a, b));
+    input_error(line_of(pslg.segment_lines, sid, pslg.source),
+                "segment " + std::to_string(sid + pslg.first_index) + " lies outside the domain (in a hole or the exterior): it cannot be meshed");
+  }
+
   mesh.reserve_triangles(n);
   std::unordered_map<uint64_t, uint32_t> hull_segment;  // boundary edges that are no input segment (-c, or a .node)
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
