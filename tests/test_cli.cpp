@@ -286,3 +286,22 @@ TEST_F(CliTest, VerboseHelpAndVersion) {
 
 }  // namespace
 }  // namespace gdmr
+
+namespace gdmr {
+namespace {
+
+// A GPU memory budget ends the run with a clear message and exit 4 before anything is allocated past it.
+TEST_F(CliTest, GpuMemoryBudgetStopsWithAClearMessage) {
+  const CliRun r = gdmr("-pq30a1 --backend vulkan --gpu-memory 4 --output " + q(path("ls.1")) + " " +
+                        q(kAssets + "/lake_superior.poly"));
+  if (r.status == 2 && r.err.find("vulkan:") != std::string::npos) GTEST_SKIP() << "no Vulkan device: " << r.err;
+  EXPECT_EQ(r.status, 4) << r.err;
+  EXPECT_NE(r.err.find("GPU memory budget of 4.0 MiB exceeded: growing "), std::string::npos) << r.err;
+  // The same run with room to spare completes.
+  const CliRun ok = gdmr("-pq30a1 --backend vulkan --gpu-memory 64 -Q --output " + q(path("ls.2")) + " " +
+                         q(kAssets + "/lake_superior.poly"));
+  EXPECT_EQ(ok.status, 0) << ok.err;
+}
+
+}  // namespace
+}  // namespace gdmr

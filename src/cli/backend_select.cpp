@@ -25,6 +25,7 @@ std::unique_ptr<Backend> make_vulkan(const BackendRequest& req, bool hardware_on
     VulkanBackendOptions vo;
     vo.device_index = req.device;
     vo.profile = req.profile;
+    vo.memory_budget = req.memory_budget;
     std::unique_ptr<VulkanBackendApi> b = make_vulkan_backend(vo);
     if (hardware_only && b->context().is_cpu()) {
       why_not = "vulkan: only a CPU implementation (" + b->context().device_name() + ")";

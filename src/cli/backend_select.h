@@ -12,6 +12,7 @@ struct BackendRequest {
   std::string name = "auto";  // cpu, vulkan, cuda or auto
   int device = -1;            // --device N (Vulkan: index in `gdmr --list-devices`; CUDA: device ordinal)
   bool profile = false;       // --profile: GPU timestamps per pass
+  uint64_t memory_budget = 0; // --gpu-memory MIB, in bytes (Vulkan); 0: no limit
 };
 
 // The names --backend accepts.

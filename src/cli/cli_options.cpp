@@ -211,6 +211,9 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
         o.backend = needs_value();
       } else if (name == "device") {
         o.device = static_cast<int>(to_count(needs_value(), "--device"));
+      } else if (name == "gpu-memory") {
+        o.gpu_memory_mib = to_count(needs_value(), "--gpu-memory");
+        if (o.gpu_memory_mib == 0) throw UsageError("--gpu-memory 0: the budget must be at least 1 MiB");
       } else if (name == "profile") {
         no_value();
         o.profile = true;
@@ -296,6 +299,7 @@ Long options:
   --device N          GPU to use (Vulkan: index from --list-devices, or env GDMR_VK_DEVICE; CUDA: ordinal)
   --list-devices      list the Vulkan devices and exit
   --profile           print GPU time per pass (Vulkan)
+  --gpu-memory MIB    stop with a clear message when the GPU backend would hold more than MIB MiB (Vulkan)
   --output BASE       write BASE.node, BASE.ele, ... (default: input name with its iteration number + 1)
   --vtu FILE          also write a VTK .vtu file
   --svg FILE          also write an SVG picture (triangles coloured by smallest angle)

@@ -45,6 +45,7 @@ struct CliOptions {
   int device = -1;                // --device N
   bool profile = false;           // --profile
   bool list_devices = false;      // --list-devices
+  int64_t gpu_memory_mib = 0;     // --gpu-memory MIB (0: no limit)
   std::string vtu, svg, png, stats;
   bool concentric_shells = true;  // --no-shells clears it
   double mean_quality = -1;       // --mean-quality

@@ -114,6 +114,7 @@ int run_job(const CliOptions& o, std::ostream& out, std::ostream& err) {
   req.name = o.backend;
   req.device = o.device;
   req.profile = o.profile;
+  req.memory_budget = static_cast<uint64_t>(o.gpu_memory_mib) << 20;
   std::unique_ptr<Backend> backend = make_backend(req, why_not);
   if (!backend) throw UsageError(why_not);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <map>
 
@@ -81,6 +82,7 @@ class VulkanBackend final : public VulkanBackendApi {
     ns_ = static_cast<uint32_t>(mesh.segments.size());
     const uint32_t nr = static_cast<uint32_t>(mesh.regions.size());
     const VkDeviceSize vcap = std::max<VkDeviceSize>(nv_ * 2, 1024), tcap = std::max<VkDeviceSize>(nt_ * 2, 1024);
+    for (auto& b : buf_) b = VkBufferBox();  // a reused backend frees the previous run's buffers first
     for (uint32_t b = 0; b < GDMR_NUM_BUFFERS; ++b) {
       VkDeviceSize count = 1024;
       switch (kSpecs[b].per) {
@@ -93,6 +95,7 @@ class VulkanBackend final : public VulkanBackendApi {
           count = b == GDMR_BUF_COUNTERS ? GDMR_NUM_COUNTERS : b == GDMR_BUF_FOOTPRINT ? tcap * 8 : b == GDMR_BUF_WINNERS ? tcap / 2 : tcap * 2;
           break;
       }
+      check_budget(kSpecs[b].bytes * count, kSpecs[b].name);
       buf_[b] = VkBufferBox(*ctx_, kSpecs[b].bytes * count, kSpecs[b].name);
     }
     buf_[GDMR_BUF_POINTS].upload(mesh.points);
@@ -212,6 +215,20 @@ class VulkanBackend final : public VulkanBackendApi {
   VkBuffer buffer(uint32_t which) const override { return buf_[which].handle(); }
   VkDeviceAddress buffer_address(uint32_t which) const override { return buf_[which].device_address(); }
 
+  static std::string mib(uint64_t bytes) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.1f", bytes / 1048576.0);
+    return buf;
+  }
+  // --gpu-memory: growing past the budget ends the run with a LimitError naming the buffer, before allocating.
+  void check_budget(VkDeviceSize extra, const char* what) const {
+    if (!opt_.memory_budget) return;
+    const uint64_t after = device_bytes() + extra;
+    if (after > opt_.memory_budget)
+      throw LimitError("GPU memory budget of " + mib(opt_.memory_budget) + " MiB exceeded: growing " + what +
+                       " would hold " + mib(after) + " MiB");
+  }
+
   uint64_t device_bytes() const override {
     uint64_t total = table_.size();
     for (const auto& b : buf_) total += b.size();
@@ -233,7 +250,9 @@ class VulkanBackend final : public VulkanBackendApi {
   // Grows a buffer to at least `bytes` (geometrically, so repeated growth stays amortised).
   void ensure(uint32_t b, VkDeviceSize bytes) {
     if (buf_[b].size() >= bytes) return;
-    buf_[b].grow(std::max<VkDeviceSize>(bytes, buf_[b].size() + buf_[b].size() / 2));
+    const VkDeviceSize grown = std::max<VkDeviceSize>(bytes, buf_[b].size() + buf_[b].size() / 2);
+    check_budget(grown - buf_[b].size(), kSpecs[b].name);
+    buf_[b].grow(grown);
     table_dirty_ = true;
   }
   void reserve(uint32_t vertices, uint32_t triangles) {

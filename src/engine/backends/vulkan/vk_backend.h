@@ -19,6 +19,7 @@ struct VulkanBackendOptions {
   int device_index = -1;          // -1: GDMR_VK_DEVICE, else the best device (discrete first)
   VkContext* context = nullptr;   // use this context (a viewer's) instead of creating one; not owned
   bool profile = false;           // GPU timestamps per pass (--profile)
+  uint64_t memory_budget = 0;     // bytes of device memory the backend may hold (--gpu-memory); 0: no limit
 };
 
 // Cumulative GPU time of one pass over a run.
