@@ -19,26 +19,11 @@
 #include "backends/vulkan/vk_pipeline.h"
 #include "core/pslg.h"
 #include "gdmr_shaders.h"
+#include "vk_test_support.h"
 
 namespace gdmr {
 namespace {
 
-// One context for the whole binary (device creation and shader compilation are the slow part on lavapipe).
-VkContext* shared_context(std::string& why) {
-  static std::unique_ptr<VkContext> ctx;
-  static std::string error;
-  static bool tried = false;
-  if (!tried) {
-    tried = true;
-    try {
-      ctx = VkContext::create();
-    } catch (const std::exception& e) {
-      error = e.what();
-    }
-  }
-  why = error;
-  return ctx.get();
-}
 
 #define GDMR_NEED_VULKAN(ctx)                                                                       \
   std::string why_;                                                                                 \

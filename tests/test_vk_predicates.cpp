@@ -18,25 +18,11 @@
 #include "backends/vulkan/vk_pipeline.h"
 #include "core/predicates.h"
 #include "gdmr_shaders.h"
+#include "vk_test_support.h"
 
 namespace gdmr {
 namespace {
 
-VkContext* shared_context(std::string& why) {
-  static std::unique_ptr<VkContext> ctx;
-  static std::string error;
-  static bool tried = false;
-  if (!tried) {
-    tried = true;
-    try {
-      ctx = VkContext::create();
-    } catch (const std::exception& e) {
-      error = e.what();
-    }
-  }
-  why = error;
-  return ctx.get();
-}
 
 struct PredicatePush {
   uint64_t points, results, consts;
@@ -55,33 +41,6 @@ struct GpuAnswer {
 GpuAnswer decode(uint32_t r) {
   return {int(r & 3u) - 1, int((r >> 2) & 3u) - 1, bool(r & 16u), bool(r & 32u), bool(r & 192u),
           int((r >> 8) & 0xFFu), int((r >> 16) & 0xFFu)};
-}
-
-// The host filters of core/predicates.h, stopped before the exact fallback: 0 means "cannot certify".
-int host_orient_filter(Vec2 a, Vec2 b, Vec2 c) {
-  const double l = (a.x - c.x) * (b.y - c.y);
-  const double r = (a.y - c.y) * (b.x - c.x);
-  const double det = l - r;
-  const double bound = kOrientBound * (std::fabs(l) + std::fabs(r));
-  return det > bound ? 1 : -det > bound ? -1 : 0;
-}
-
-int host_incircle_filter(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
-  const double adx = a.x - d.x, ady = a.y - d.y;
-  const double bdx = b.x - d.x, bdy = b.y - d.y;
-  const double cdx = c.x - d.x, cdy = c.y - d.y;
-  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
-  const double cdxady = cdx * ady, adxcdy = adx * cdy;
-  const double adxbdy = adx * bdy, bdxady = bdx * ady;
-  const double alift = adx * adx + ady * ady;
-  const double blift = bdx * bdx + bdy * bdy;
-  const double clift = cdx * cdx + cdy * cdy;
-  const double det = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
-  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * alift +
-                           (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
-                           (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
-  const double bound = kIncircleBound * permanent;
-  return det > bound ? 1 : -det > bound ? -1 : 0;
 }
 
 class VkPredicates : public ::testing::Test {
@@ -134,8 +93,8 @@ class VkPredicates : public ::testing::Test {
                         << b.y << ") c=(" << c.x << "," << c.y << ") d=(" << d.x << "," << d.y << ")";
       }
       // The GPU used its exact stage exactly when the host filter could not certify.
-      if (g.orient_exact != (host_orient_filter(a, b, c) == 0) ||
-          g.incircle_exact != (host_incircle_filter(a, b, c, d) == 0))
+      if (g.orient_exact != (orient2d_filter(a, b, c) == 0) ||
+          g.incircle_exact != (incircle_filter(a, b, c, d) == 0))
         ++filter_disagreements;
       n_orient += g.orient_exact;
       n_incircle += g.incircle_exact;

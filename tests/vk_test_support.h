@@ -7,8 +7,27 @@
 #include <string>
 
 #include "backends/vulkan/vk_backend.h"
+#include "backends/vulkan/vk_context.h"
 
 namespace gdmr {
+
+// One bare context for the tests of the Vulkan foundation (device creation and shader compilation are the slow
+// part on lavapipe), or nullptr with the reason in `why`.
+inline VkContext* shared_context(std::string& why) {
+  static std::unique_ptr<VkContext> ctx;
+  static std::string error;
+  static bool tried = false;
+  if (!tried) {
+    tried = true;
+    try {
+      ctx = VkContext::create();
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  }
+  why = error;
+  return ctx.get();
+}
 
 // The shared Vulkan backend, or nullptr (with the reason in `why`) when this machine has no usable Vulkan device.
 inline VulkanBackendApi* shared_vulkan_backend(std::string* why = nullptr) {
