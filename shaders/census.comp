@@ -16,7 +16,7 @@ void main() {
   bind_buffers();
   uint t = gl_GlobalInvocationID.x;
   uint qfixed = 0u, poor = 0u, exempt = 0u;
-  if (t < pc.n) {
+  if (t < pass_n()) {
     TriStatus s = triangle_status(t);
     qfixed = uint(max(quality(s.sh), 0.0LF) * GDMR_QUALITY_SCALE);
     if (s.status == TRI_POOR) {

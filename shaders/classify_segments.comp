@@ -14,7 +14,7 @@ layout(local_size_x = 128) in;
 void main() {
   bind_buffers();
   uint t = gl_GlobalInvocationID.x;
-  if (t >= pc.n) return;
+  if (t >= pass_n()) return;
   for (uint i = 0u; i < 3u; ++i) {
     uint e = GDMR_EDGE_REF(t, i);
     if (e_seg(e) == GDMR_NONE) continue;

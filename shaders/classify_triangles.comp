@@ -25,7 +25,7 @@ bool below_resolution(dvec2 a, dvec2 b, dvec2 c, Shape sh) {
 void main() {
   bind_buffers();
   uint t = gl_GlobalInvocationID.x;
-  if (t >= pc.n) return;
+  if (t >= pass_n()) return;
   TriStatus s = triangle_status(t);
   if (s.status != TRI_POOR) return;
   if (below_resolution(P(tv(t, 0u)), P(tv(t, 1u)), P(tv(t, 2u)), s.sh)) return;

@@ -11,7 +11,7 @@ layout(local_size_x = 128) in;
 void main() {
   bind_buffers();
   uint k = gl_GlobalInvocationID.x;
-  if (k >= pc.n) return;
+  if (k >= pass_n()) return;
   uint key = g_work_flag.v[k];
   if (key == GDMR_NONE) return;
   uint t = e_tri(key);

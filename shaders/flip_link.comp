@@ -9,7 +9,7 @@ layout(local_size_x = 128) in;
 void main() {
   bind_buffers();
   uint k = gl_GlobalInvocationID.x;
-  if (k >= pc.n) return;
+  if (k >= pass_n()) return;
   uint t = g_work_flag.v[k];
   if (t == GDMR_NONE) return;
   uint u = e_tri(g_tri_n.v[3u * t + 2u]);

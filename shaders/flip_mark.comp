@@ -12,7 +12,7 @@ layout(local_size_x = 128) in;
 void main() {
   bind_buffers();
   uint k = gl_GlobalInvocationID.x;
-  if (k >= pc.n) return;
+  if (k >= pass_n()) return;
   uint e = g_work_in.v[k];
   uint flag = GDMR_NONE;
   uint tw = e_twin(e);

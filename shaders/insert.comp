@@ -12,7 +12,7 @@ layout(local_size_x = 128) in;
 void main() {
   bind_buffers();
   uint w = gl_GlobalInvocationID.x;
-  if (w >= pc.n) return;
+  if (w >= pass_n()) return;
   GpuCandidate c = g_cands.v[g_winners.v[4u * w]];
   uint p = g_winners.v[4u * w + 1u], nt = g_winners.v[4u * w + 2u];
   g_points.v[p] = dvec2(c.px, c.py);

@@ -10,7 +10,7 @@ layout(local_size_x = 128) in;
 void main() {
   bind_buffers();
   uint w = gl_GlobalInvocationID.x;
-  if (w >= pc.n) return;
+  if (w >= pass_n()) return;
   GpuCandidate c = g_cands.v[g_winners.v[4u * w]];
   uint nt = g_winners.v[4u * w + 2u];
   if (c.loc == GDMR_LOC_IN_TRIANGLE) {

@@ -44,7 +44,7 @@ layout(buffer_reference, std430, buffer_reference_align = 8) buffer CandRef { Gp
 Dvec2Ref g_points, g_regions;
 DoubleRef g_sizing;
 UintRef g_vert_kind, g_tri_v, g_tri_n, g_tri_seg, g_tri_region, g_segments, g_seg_flags, g_footprint, g_counters,
-    g_edge_claim, g_tri_mark, g_forward, g_winners, g_work_in, g_work_out, g_work_flag;
+    g_edge_claim, g_tri_mark, g_forward, g_winners, g_work_in, g_work_out, g_work_flag, g_win_at, g_scan, g_loop;
 U64Ref g_flip_claim, g_counters64, g_mis_claim;
 CandRef g_cands;
 
@@ -68,12 +68,21 @@ void bind_buffers() {
   g_forward = UintRef(t.addr[GDMR_BUF_FORWARD]);
   g_flip_claim = U64Ref(t.addr[GDMR_BUF_FLIP_CLAIM]);
   g_winners = UintRef(t.addr[GDMR_BUF_WINNERS]);
-  g_work_in = UintRef(t.addr[GDMR_BUF_WORK_IN]);
-  g_work_out = UintRef(t.addr[GDMR_BUF_WORK_OUT]);
+  /* The resident loop cannot swap the table's entries between flip rounds: odd rounds read them crossed. */
+  bool swap = (pc.flags & GDMR_PF_SWAP_WORK) != 0u;
+  g_work_in = UintRef(t.addr[swap ? GDMR_BUF_WORK_OUT : GDMR_BUF_WORK_IN]);
+  g_work_out = UintRef(t.addr[swap ? GDMR_BUF_WORK_IN : GDMR_BUF_WORK_OUT]);
   g_work_flag = UintRef(t.addr[GDMR_BUF_WORK_FLAG]);
   g_sizing = DoubleRef(t.addr[GDMR_BUF_SIZING]);
   g_mis_claim = U64Ref(t.addr[GDMR_BUF_MIS_CLAIM]);
+  g_win_at = UintRef(t.addr[GDMR_BUF_WIN_AT]);
+  g_scan = UintRef(t.addr[GDMR_BUF_SCAN]);
+  g_loop = UintRef(t.addr[GDMR_BUF_LOOP]);
 }
+
+/* Items in this dispatch: from the push constants, or in the resident loop from the dispatch slot pc.base that
+ * loop_plan wrote (layout.h, "The GPU-resident loop"). */
+uint pass_n() { return (pc.flags & GDMR_PF_RESIDENT) != 0u ? g_loop.v[4u * pc.base + 3u] : pc.n; }
 
 dvec2 P(uint v) { return g_points.v[v]; }
 uint tv(uint t, uint i) { return g_tri_v.v[3u * t + i]; }

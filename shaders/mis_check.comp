@@ -1,7 +1,9 @@
 #version 460
-/* Device-side MIS, pass 2: a candidate that holds every triangle of its footprint wins and is appended to the
- * winners list (the host puts the list in key order before allocating slots, so the mesh does not depend on the
- * order of these appends). Winners' footprints are disjoint: each triangle has one holder. */
+/* Device-side MIS, pass 2: a candidate that holds every triangle of its footprint wins. Winners' footprints are
+ * disjoint: each triangle has one holder. Driven by the host, a winner is appended to the winners list (the host
+ * puts it in order before allocating slots). In the resident loop it marks its footprint's first triangle instead
+ * (win_at = candidate + 1), and the scan passes list the winners in triangle order, the order the serial
+ * reference allocates slots in, so the mesh never depends on the order of these invocations. */
 #include "mesh.glsl"
 #include "mis.glsl"
 
@@ -10,11 +12,13 @@ layout(local_size_x = 128) in;
 void main() {
   bind_buffers();
   uint i = gl_GlobalInvocationID.x;
-  if (i >= pc.n) return;
+  if (i >= pass_n()) return;
   GpuCandidate c = g_cands.v[i];
+  if (c.fp_count == 0u) return;  /* cannot be ordered (no classify pass emits one) */
   uint64_t key = claim_key(c);
   for (uint k = 0u; k < c.fp_count; ++k)
     if (g_mis_claim.v[g_footprint.v[c.fp_begin + k]] != key) return;
   uint w = atomicAdd(g_counters.v[GDMR_CNT_MIS_WINNERS], 1u);
-  g_winners.v[w] = i;
+  if ((pc.flags & GDMR_PF_RESIDENT) != 0u) g_win_at.v[g_footprint.v[c.fp_begin]] = i + 1u;
+  else g_winners.v[w] = i;
 }

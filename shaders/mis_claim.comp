@@ -10,7 +10,7 @@ layout(local_size_x = 128) in;
 void main() {
   bind_buffers();
   uint i = gl_GlobalInvocationID.x;
-  if (i >= pc.n) return;
+  if (i >= pass_n()) return;
   GpuCandidate c = g_cands.v[i];
   uint64_t key = claim_key(c);
   for (uint k = 0u; k < c.fp_count; ++k) atomicMax(g_mis_claim.v[g_footprint.v[c.fp_begin + k]], key);

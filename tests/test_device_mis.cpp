@@ -42,7 +42,7 @@ CandidateSet first_candidates(Mesh& mesh, Backend& backend, RefineOptions& opt) 
   return set;
 }
 
-TEST(ClaimMis, WinnersAreIndependentInKeyOrderAndEveryLoserLostToAHigherKey) {
+TEST(ClaimMis, WinnersAreIndependentInTriangleOrderAndEveryLoserLostToAHigherKey) {
   Pslg p = load("lake_superior_coarse");
   InitialTriangulation init = triangulate(p, {});
   auto cpu = make_cpu_backend();
@@ -56,9 +56,8 @@ TEST(ClaimMis, WinnersAreIndependentInKeyOrderAndEveryLoserLostToAHigherKey) {
   std::vector<uint64_t> owner(init.mesh.num_triangles(), 0);
   std::set<uint32_t> won(w.begin(), w.end());
   for (size_t k = 0; k < w.size(); ++k) {
-    if (k) {
-      EXPECT_GT(ClaimMis::claim_key(set.cands[w[k - 1]]), ClaimMis::claim_key(set.cands[w[k]]));
-    }
+    // Ordered by their first footprint triangle (the order every backend allocates slots in).
+    if (k) EXPECT_LT(set.footprint[set.cands[w[k - 1]].fp_begin], set.footprint[set.cands[w[k]].fp_begin]);
     const Candidate& c = set.cands[w[k]];
     for (uint32_t i = 0; i < c.fp_count; ++i) {
       EXPECT_EQ(owner[set.footprint[c.fp_begin + i]], 0u) << "two winners share triangle " << set.footprint[c.fp_begin + i];

@@ -250,6 +250,15 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
         const std::string v = needs_value();
         if (v != "host" && v != "device") throw UsageError("--mis " + v + ": host or device");
         o.device_mis = v == "device";
+      } else if (name == "loop") {
+        const std::string v = needs_value();
+        if (v != "resident" && v != "passes") throw UsageError("--loop " + v + ": resident or passes");
+        o.resident = v == "resident";
+      } else if (name == "batch") {
+        const std::string v = needs_value();
+        const int64_t b = to_count(v, "--batch");
+        if (b < 1 || b > 64) throw UsageError("--batch " + v + ": iterations per submit, 1 to 64");
+        o.resident_batch = static_cast<uint32_t>(b);
       } else if (name == "no-shells") {
         no_value();
         o.concentric_shells = false;
@@ -345,6 +354,9 @@ Long options:
   --check             check the mesh (Delaunay, conformity, requested bounds); exit 3 if it fails
   --no-shells         split segments at midpoints only (no concentric shells at small input angles)
   --mis host|device   independent sets: greedy on the host (the paper's, default) or claim passes on the device
+  --loop resident|passes  with --mis device on a GPU backend: whole iterations recorded on the GPU, the host
+                      reading one small state block per batch (resident, default), or the host driving each pass
+  --batch N           resident loop: iterations per submit (1..64, default 8)
   --mean-quality Q    stop once the mean triangle quality reaches Q (implies -q)
   --size-points F     sizing field: point sizes from F.node (first vertex attribute = edge length there)
   --size-mesh BASE    sizing field: background mesh BASE.node (attribute = size) + BASE.ele, linear on triangles

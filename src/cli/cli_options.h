@@ -52,6 +52,8 @@ struct CliOptions {
   std::string msh, msh22;         // --msh FILE (gmsh MSH 4.1), --msh22 FILE (MSH 2.2)
   bool concentric_shells = true;  // --no-shells clears it
   bool device_mis = false;        // --mis device
+  bool resident = true;           // --loop resident|passes (with --mis device)
+  uint32_t resident_batch = 8;    // --batch N
   double mean_quality = -1;       // --mean-quality
   int64_t max_iterations = -1;    // --max-iterations
   bool partial = false;           // --partial: write the mesh even when refinement stopped before the bounds held

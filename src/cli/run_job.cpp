@@ -94,6 +94,8 @@ RefineOptions refine_options(const CliOptions& o) {
   r.regional_areas = o.regional_areas;
   r.concentric_shells = o.concentric_shells;
   r.device_mis = o.device_mis;
+  r.resident = o.resident;
+  r.resident_batch = o.resident_batch;
   r.no_boundary_steiner = o.no_boundary_steiner;
   r.max_steiner = o.max_steiner;
   r.max_iterations = o.max_iterations;

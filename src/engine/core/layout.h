@@ -81,7 +81,10 @@
 #define GDMR_BUF_WORK_FLAG 19u   /* uint per work entry: its canonical key when flippable, else GDMR_NONE */
 #define GDMR_BUF_SIZING 20u      /* double: the sizing grid (GDMR_SIZING_* header, then node values), see below */
 #define GDMR_BUF_MIS_CLAIM 21u   /* uint64 per triangle: the largest claim key of the device-side MIS (--mis device) */
-#define GDMR_NUM_BUFFERS 22u
+#define GDMR_BUF_WIN_AT 22u      /* uint per triangle: the device-MIS winner whose footprint starts here, or GDMR_NONE */
+#define GDMR_BUF_SCAN 23u        /* 2 uint per scan tile: (winners, new triangles) in it, then their exclusive offsets */
+#define GDMR_BUF_LOOP 24u        /* uint: the GPU-resident loop's state block (GDMR_LOOP_*, below) */
+#define GDMR_NUM_BUFFERS 25u
 
 /* ---- Pass flags (the `flags` scalar every pass receives) ---------------------------------------------------- */
 #define GDMR_PF_SHELLS 1u       /* concentric shells on */
@@ -89,6 +92,8 @@
 #define GDMR_PF_NO_BOUNDARY 4u  /* -Y: no Steiner points on boundary segments */
 #define GDMR_PF_NO_SEGMENT 8u   /* -YY: none on any segment */
 #define GDMR_PF_SIZING 16u      /* a sizing field bounds triangle areas (GDMR_BUF_SIZING) */
+#define GDMR_PF_RESIDENT 32u    /* the GPU-resident loop: item counts come from the LOOP block (see pass_n) */
+#define GDMR_PF_SWAP_WORK 64u   /* work_in and work_out trade places (the resident loop's odd flip rounds) */
 
 /* ---- The sizing grid (refine/sizing_field.h) ----------------------------------------------------------------
  * A regular lattice of target edge lengths h, bilinearly interpolated. The buffer holds GDMR_SIZING_HEADER
@@ -132,6 +137,73 @@
  * priority's IEEE bits without the sign (larger priority first; truncation keeps the order monotone and is exact on
  * every backend), bits 0..31 the complement of the source id (smaller source first). Sources are unique within one
  * classify pass, so keys are too. */
+
+/* ---- The GPU-resident loop (--mis device; refine/driver.cpp Refiner::iterate_resident) ---------------------------
+ * Whole iterations are recorded into one submit. Between passes a one-invocation `loop_plan` pass reads the
+ * counters the last pass left, decides what comes next and writes it as dispatch slots: {groups_x, 1, 1, n}, the
+ * first three read by vkCmdDispatchIndirect (CUDA: a grid-stride launch), n by the pass itself (pass_n(): with
+ * GDMR_PF_RESIDENT a pass's count is slot[pc.base].n instead of pc.n). A pass with no work gets 0 groups, so the
+ * recorded sequence needs no branch on the host. Once `halt` is set every later slot is empty: the host reads
+ * the block after the submit and learns why (GDMR_HALT_*). Epochs, capacities and the work-list parity of each
+ * pass are fixed when the batch is recorded. Slots (4 uints each): */
+#define GDMR_SLOT_TRIS 0u      /* every triangle (classify_segments; local size 128) */
+#define GDMR_SLOT_CLASSIFY 1u  /* every triangle when no subsegment is encroached, else nothing (classify_triangles, census) */
+#define GDMR_SLOT_CANDS 2u     /* the candidates (mis_claim, mis_check) */
+#define GDMR_SLOT_SCAN 3u      /* one group per scan tile of GDMR_SCAN_TILE triangles (scan_reduce, scan_emit) */
+#define GDMR_SLOT_WINNERS 4u   /* the winners (insert, insert_link) */
+#define GDMR_SLOT_WORK 5u      /* the flip work list (flip_mark, flip_apply, flip_link) */
+#define GDMR_NUM_SLOTS 6u
+#define GDMR_LOOP_NT 24u          /* triangles now */
+#define GDMR_LOOP_NV 25u          /* vertices now */
+#define GDMR_LOOP_HALT 26u        /* GDMR_HALT_*: non-zero empties every later slot of the batch */
+#define GDMR_LOOP_DONE 27u        /* iterations completed in this batch (the stats records written) */
+#define GDMR_LOOP_ROOM 28u        /* Steiner points still allowed (0xFFFFFFFF: no cap) */
+#define GDMR_LOOP_STOP_LO 29u     /* the mean-quality stop as the bits of a double (0: none) */
+#define GDMR_LOOP_STOP_HI 30u
+#define GDMR_LOOP_CAP_TRIS 31u    /* capacities the host guaranteed for this batch: triangles, */
+#define GDMR_LOOP_CAP_VERTS 32u   /* vertices, */
+#define GDMR_LOOP_CAP_WORK 33u    /* flip work-list entries (each list; >= 2 triangles: a flip round queues <= 4 per flip), */
+#define GDMR_LOOP_CAP_WINNERS 34u /* winner records */
+#define GDMR_LOOP_CAPPED 35u      /* 1: the Steiner cap cut this iteration's set (halt after its flips) */
+#define GDMR_LOOP_NEED_TRIS 36u   /* on GDMR_HALT_GROW: the triangles, vertices and winners the iteration needed */
+#define GDMR_LOOP_NEED_VERTS 37u
+#define GDMR_LOOP_NEED_WINNERS 38u
+#define GDMR_LOOP_WINNERS 39u     /* this iteration's winners after the cap */
+#define GDMR_LOOP_PENDING_WORK 40u /* on GDMR_HALT_FLIPS: entries of the work list left (in WORK_OUT) */
+#define GDMR_LOOP_STATS 48u       /* GDMR_STAT_WORDS uints per iteration of the batch, from here */
+#define GDMR_STAT_SEGMENT_PHASE 0u
+#define GDMR_STAT_CANDIDATES 1u
+#define GDMR_STAT_WINNERS 2u
+#define GDMR_STAT_FLIPS 3u
+#define GDMR_STAT_TRIANGLES 4u
+#define GDMR_STAT_POOR 5u
+#define GDMR_STAT_EXEMPT 6u
+#define GDMR_STAT_REJECTED 7u
+#define GDMR_STAT_WORST_RATIO 8u
+#define GDMR_STAT_QSUM_LO 9u
+#define GDMR_STAT_QSUM_HI 10u
+#define GDMR_STAT_ROUNDS 11u      /* flip rounds that found a flippable edge */
+#define GDMR_STAT_WORDS 12u
+#define GDMR_LOOP_WORDS(batch) (GDMR_LOOP_STATS + GDMR_STAT_WORDS * ((batch) + 1u))
+/* Why a batch stopped early. */
+#define GDMR_HALT_NONE 0u
+#define GDMR_HALT_CONVERGED 1u     /* no candidate left: the stats record past the last completed iteration holds the census */
+#define GDMR_HALT_MEAN_QUALITY 2u  /* the mean quality reached the stop (census as for CONVERGED) */
+#define GDMR_HALT_STEINER 3u       /* the Steiner cap cut the last completed iteration */
+#define GDMR_HALT_GROW 4u          /* a pool or mesh array needs room: the mesh is untouched since the last completed
+                                      iteration, which the host re-runs after growing (counters and NEED_* say what) */
+#define GDMR_HALT_FLIPS 5u         /* the last completed iteration's recorded flip rounds ran out: its work list is
+                                      left for the host's flip rounds */
+#define GDMR_HALT_ERROR 6u         /* a flip work list overflowed its guaranteed capacity: a bug, never input */
+/* loop_plan steps (its pc.n) */
+#define GDMR_PLAN_BEGIN 0u         /* start of an iteration: slot TRIS, counters cleared */
+#define GDMR_PLAN_SEGMENTS 1u      /* after classify_segments: segment phase or classify the triangles */
+#define GDMR_PLAN_TRIANGLES 2u     /* after classify_triangles + census: stop tests, slot CANDS */
+#define GDMR_PLAN_EMITTED 3u       /* after scan_emit: the new counts, slot WINNERS */
+#define GDMR_PLAN_INSERTED 4u      /* after insert_link: slot WORK */
+#define GDMR_PLAN_FLIPPED 5u       /* after a flip round: slot WORK for the next round */
+#define GDMR_PLAN_END 6u           /* end of an iteration */
+#define GDMR_SCAN_TILE 2048u       /* triangles per scan tile: 256 invocations x 8 */
 
 /* Bounded per-thread work on the GPU. */
 #define GDMR_WALK_LIMIT 4096u    /* steps of a point-location walk before it gives up (the candidate is skipped) */

@@ -24,6 +24,23 @@ struct TriangleCensus {
   double worst_ratio = 0;     // largest radius-edge ratio among non-exempt triangles
 };
 
+// One iteration of the GPU-resident loop as the device recorded it (--mis device; layout.h GDMR_STAT_*).
+struct DeviceIteration {
+  bool segment_phase = false;
+  uint64_t candidates = 0, winners = 0, flips = 0, triangles = 0;
+  uint32_t flip_rounds = 0;
+  TriangleCensus census;  // of the triangle phase's classify (zero in a segment phase)
+};
+
+// What a batch of resident iterations did, and why it ended before the iterations asked for, if it did.
+struct ResidentBatch {
+  enum class Halt { kNone, kConverged, kMeanQuality, kSteinerCap };
+  std::vector<DeviceIteration> iterations;  // completed, in order
+  Halt halt = Halt::kNone;
+  TriangleCensus last_census;  // kConverged / kMeanQuality: the census of the classify that found nothing to do
+  uint32_t submits = 0;        // command submissions (Vulkan) or host synchronisations (CUDA) the batch took
+};
+
 class Backend {
  public:
   virtual ~Backend() = default;
@@ -41,6 +58,15 @@ class Backend {
   // the device (`set` is their host copy) with the claim passes, and returns the winners in ClaimMis order
   // (refine/mis.h). False when the backend has no device MIS; the driver then runs ClaimMis on the host.
   virtual bool select_on_device(const CandidateSet& set, std::vector<uint32_t>& winners) { return false; }
+  // The GPU-resident loop (RefineOptions::resident): up to `iterations` whole iterations with the device MIS —
+  // the same rule, order and mesh as classify / select_on_device / insert / flip pass by pass — recorded on the
+  // device, the host reading one small state block per submit. `steiner_room`: Steiner points still allowed
+  // (UINT64_MAX: no cap); `mean_quality_stop` as RefineOptions. Buffers grow between submits when the device finds
+  // them short. Completed iterations are in `out` even when a LimitError ends the batch. False when the backend
+  // has no resident loop (the driver then runs the passes one by one).
+  virtual bool run_resident(uint32_t iterations, uint64_t steiner_room, double mean_quality_stop, ResidentBatch& out) {
+    return false;
+  }
   // Pass 3: inserts the winners (1-to-3 or edge splits). Winners' footprints are pairwise disjoint.
   virtual void insert(const CandidateSet& set, std::span<const uint32_t> winners) = 0;
   // Pass 4: edge flips until no unconstrained edge is locally non-Delaunay. Returns the number of flips.

@@ -31,6 +31,14 @@ TriangleCensus host_census(Mesh& m, const RefineOptions& opt) {
   return cpu->census();
 }
 
+// Why refinement converged, from the census of the classify pass that found no candidate. A poor triangle that
+// yields no candidate (its circumcentre cannot be located, or its split is below floating-point resolution) is
+// said, never hidden.
+std::string converged_message(const TriangleCensus& census) {
+  if (census.poor) return std::to_string(census.poor) + " poor triangles left that no insertion can fix";
+  return census.exempt ? "no poor triangle left except next to small input angles" : "no poor triangle left";
+}
+
 // Lawson flips over every edge until the mesh is Delaunay again (after flips a resource limit interrupted).
 void finish_flips(Mesh& m) {
   std::vector<uint32_t> dirty;
@@ -151,6 +159,12 @@ bool Refiner::iterate() {
     finish(StopReason::kIterationCap, "iteration cap of " + std::to_string(opt_.max_iterations) + " reached");
     return false;
   }
+  if (opt_.device_mis && opt_.resident && !opt_.compare_mis && !resident_unsupported_) {
+    bool ran = false;
+    const bool more = iterate_resident(ran);
+    if (ran) return more;
+    resident_unsupported_ = true;
+  }
   IterationStats it;
   it.iteration = report_.iterations;
   auto t0 = Clock::now();
@@ -173,11 +187,7 @@ bool Refiner::iterate() {
   it.candidates = set_.cands.size();
   if (set_.cands.empty()) {
     report_.seconds_classify += it.seconds_classify;
-    std::string why = census.exempt ? "no poor triangle left except next to small input angles" : "no poor triangle left";
-    // A poor triangle that yields no candidate (its circumcentre cannot be located, or its split is below
-    // floating-point resolution) is said, never hidden.
-    if (census.poor) why = std::to_string(census.poor) + " poor triangles left that no insertion can fix";
-    finish(StopReason::kConverged, why);
+    finish(StopReason::kConverged, converged_message(census));
     return false;
   }
 
@@ -226,21 +236,78 @@ bool Refiner::iterate() {
   return !done_;
 }
 
+bool Refiner::iterate_resident(bool& ran) {
+  uint32_t batch = std::max<uint32_t>(opt_.resident_batch, 1);
+  if (opt_.max_iterations >= 0)
+    batch = static_cast<uint32_t>(std::min<int64_t>(batch, opt_.max_iterations - int64_t(report_.iterations)));
+  uint64_t room = UINT64_MAX;
+  if (opt_.max_steiner >= 0)
+    room = static_cast<uint64_t>(std::max<int64_t>(opt_.max_steiner - int64_t(backend_.num_vertices() - initial_vertices_), 0));
+  const auto t0 = Clock::now();
+  ResidentBatch b;
+  // Iterations the batch completed count even when a resource limit ends it.
+  auto record_batch = [&] {
+    const double each = b.iterations.empty() ? 0 : since(t0) / b.iterations.size();
+    for (const DeviceIteration& d : b.iterations) {
+      IterationStats it;
+      it.iteration = report_.iterations;
+      it.resident = true;
+      it.segment_phase = d.segment_phase;
+      it.candidates = d.candidates;
+      it.winners = d.winners;
+      it.flips = d.flips;
+      it.triangles = d.triangles;
+      it.poor = d.census.poor;
+      it.worst_ratio = d.census.worst_ratio;
+      it.seconds_resident = each;
+      record(it);
+    }
+    report_.resident_submits += b.submits;
+    if (b.iterations.empty()) report_.seconds_resident += since(t0);
+  };
+  try {
+    ran = backend_.run_resident(batch, room, opt_.mean_quality_stop, b);
+  } catch (const LimitError&) {
+    record_batch();
+    throw;
+  }
+  if (!ran) return false;
+  record_batch();
+  switch (b.halt) {
+    case ResidentBatch::Halt::kNone: return true;
+    case ResidentBatch::Halt::kMeanQuality: finish(StopReason::kMeanQuality, "mean quality reached the threshold"); return false;
+    case ResidentBatch::Halt::kSteinerCap:
+      finish(StopReason::kSteinerCap, "Steiner point cap of " + std::to_string(opt_.max_steiner) + " reached");
+      return false;
+    case ResidentBatch::Halt::kConverged: break;
+  }
+  finish(StopReason::kConverged, converged_message(b.last_census));
+  return false;
+}
+
 void Refiner::record(const IterationStats& it) {
   report_.seconds_classify += it.seconds_classify;
   report_.seconds_select += it.seconds_select;
   report_.seconds_insert += it.seconds_insert;
   report_.seconds_flip += it.seconds_flip;
+  report_.seconds_resident += it.seconds_resident;
   ++report_.iterations;
   report_.per_iteration.push_back(it);
 }
 
 const RefineReport& Refiner::run(const Observer& observer) {
-  while (step()) {
-    if (observer && !observer(report_.per_iteration.back())) {
+  bool more = true;
+  while (more) {
+    more = step();
+    bool abort = false;
+    // A resident batch completes several iterations in one step: the observer sees each of them.
+    for (; observed_ < report_.per_iteration.size() && !abort; ++observed_)
+      abort = observer && !observer(report_.per_iteration[observed_]);
+    if (abort && !done_) {
       finish(StopReason::kAborted, "aborted by the caller");
       break;
     }
+    if (abort) break;
   }
   if (!delivered_) deliver(mesh_);  // once: a second run() finds the mesh already in the input's units
   report_.seconds_total = since(start_);

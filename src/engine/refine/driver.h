@@ -23,6 +23,10 @@ struct IterationStats {
   uint64_t triangles = 0, poor = 0;
   double worst_ratio = 0;
   double seconds_classify = 0, seconds_select = 0, seconds_insert = 0, seconds_flip = 0;
+  // The GPU-resident loop runs whole iterations on the device: its batch's wall time, shared evenly among the
+  // batch's iterations, is here instead of in the four phases above (--profile gives the GPU time per pass).
+  double seconds_resident = 0;
+  bool resident = false;  // this iteration ran in the GPU-resident loop
 };
 
 struct RefineReport {
@@ -33,6 +37,8 @@ struct RefineReport {
   uint64_t exempt_triangles = 0;  // skinny triangles kept next to small input angles
   TriangleCensus initial, final;
   double seconds_classify = 0, seconds_select = 0, seconds_insert = 0, seconds_flip = 0, seconds_total = 0;
+  double seconds_resident = 0;    // iterations run in the GPU-resident loop (IterationStats::seconds_resident)
+  uint64_t resident_submits = 0;  // the resident loop's submits (host round trips): one per batch unless it halted
   std::vector<IterationStats> per_iteration;
 };
 
@@ -58,7 +64,8 @@ class Refiner {
   ~Refiner();
   Refiner(const Refiner&) = delete;
   Refiner& operator=(const Refiner&) = delete;
-  // One iteration. Returns false once refinement has stopped (report().stop says why).
+  // One iteration (in the GPU-resident loop: one batch of RefineOptions::resident_batch iterations). Returns false
+  // once refinement has stopped (report().stop says why).
   bool step();
   bool done() const { return done_; }
   // Runs to the end, then fetches the mesh into the Mesh given to the constructor (in the input's units).
@@ -77,6 +84,7 @@ class Refiner {
   void deliver(Mesh& out);  // backend mesh -> out, interrupted flips finished, back to the input's units
   void to_input_units(Mesh& out);
   bool iterate();  // step() without the resource-limit handling
+  bool iterate_resident(bool& ran);  // a batch of the GPU-resident loop; ran = false when the backend has none
   void record(const IterationStats& it);
   Backend& backend_;
   Mesh& mesh_;
@@ -95,6 +103,8 @@ class Refiner {
   bool flips_pending_ = false;      // a limit interrupted the flips: the host finishes them on delivery
   bool host_census_pending_ = false;  // report_.final is taken on the host when the mesh is delivered
   bool delivered_ = false;          // run() has handed the final mesh over
+  bool resident_unsupported_ = false;  // the backend has no resident loop: device-MIS iterations pass by pass
+  size_t observed_ = 0;             // iterations run() has shown its observer
   std::chrono::steady_clock::time_point start_;
 };
 

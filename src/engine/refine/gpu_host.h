@@ -36,8 +36,19 @@ inline constexpr GpuBufferSpec kGpuBuffers[GDMR_NUM_BUFFERS] = {
     {"edge_claim", 16, GpuPer::kTriangle},  {"tri_mark", 4, GpuPer::kTriangle},  {"forward", 16, GpuPer::kTriangle},
     {"flip_claim", 8, GpuPer::kTriangle},   {"winners", 16, GpuPer::kFixed},     {"work_in", 4, GpuPer::kFixed},
     {"work_out", 4, GpuPer::kFixed},        {"work_flag", 4, GpuPer::kFixed},    {"sizing", 8, GpuPer::kSizing},
-    {"mis_claim", 8, GpuPer::kTriangle},
+    {"mis_claim", 8, GpuPer::kTriangle},    {"win_at", 4, GpuPer::kTriangle},    {"scan", 8, GpuPer::kFixed},
+    {"loop", 4, GpuPer::kFixed},
 };
+
+// The resident loop's largest batch (RefineOptions::resident_batch is clamped to it): its state block has a stats
+// record per iteration.
+inline constexpr uint32_t kMaxResidentBatch = 64;
+// Flip rounds recorded per resident iteration (even: the work list then ends in the buffer the host reads next).
+// Iterations that need more halt the batch with GDMR_HALT_FLIPS and the host finishes their flips.
+inline constexpr uint32_t kResidentFlipRounds = 10;
+static_assert(kResidentFlipRounds % 2 == 0);
+// Scan tiles (scan_reduce / scan_emit groups, two uints each in the scan buffer) covering `triangles`.
+inline uint64_t gpu_scan_tiles(uint64_t triangles) { return triangles / GDMR_SCAN_TILE + 1; }
 
 // Elements buffer b starts with for `mesh` (twice the mesh's size for per-vertex and per-triangle arrays, so the
 // first iterations need no growth).
@@ -53,7 +64,14 @@ inline uint64_t gpu_initial_count(uint32_t b, const Mesh& mesh, const RefineOpti
     case GpuPer::kSizing: return opt.sizing ? opt.sizing->data().size() : 1;
     case GpuPer::kFixed: break;
   }
-  return b == GDMR_BUF_COUNTERS ? GDMR_NUM_COUNTERS : b == GDMR_BUF_FOOTPRINT ? tcap * 8 : b == GDMR_BUF_WINNERS ? tcap / 2 : tcap * 2;
+  switch (b) {
+    case GDMR_BUF_COUNTERS: return GDMR_NUM_COUNTERS;
+    case GDMR_BUF_FOOTPRINT: return tcap * 8;
+    case GDMR_BUF_WINNERS: return tcap / 2;
+    case GDMR_BUF_SCAN: return gpu_scan_tiles(tcap);
+    case GDMR_BUF_LOOP: return GDMR_LOOP_WORDS(kMaxResidentBatch);
+  }
+  return tcap * 2;
 }
 
 // The region table as the GPU reads it: (attribute, max area) per region.
@@ -147,6 +165,104 @@ void append_candidates(CandidateSet& out, const GpuCounters& c, Download&& downl
   download(std::span<Candidate>(out.cands.data() + n0, nc), std::span<uint32_t>(out.footprint.data() + f0, nf));
   if (f0)
     for (size_t i = n0; i < out.cands.size(); ++i) out.cands[i].fp_begin += static_cast<uint32_t>(f0);
+}
+
+}  // namespace gdmr
+
+namespace gdmr {
+
+// ---- The GPU-resident loop, host side (shared by the Vulkan and CUDA hosts) ----
+
+// What the host guarantees the device for one batch (layout.h GDMR_LOOP_CAP_*).
+struct ResidentCapacity {
+  uint64_t triangles = 0, vertices = 0, work = 0, winners = 0;
+};
+
+// The state block a batch starts from: no slot, no halt, the counts, the Steiner room and stop, the capacities.
+inline std::vector<uint32_t> resident_loop_block(uint32_t nt, uint32_t nv, uint64_t steiner_room, double mean_quality_stop,
+                                                 const ResidentCapacity& cap) {
+  auto clamp32 = [](uint64_t v) { return static_cast<uint32_t>(std::min<uint64_t>(v, GDMR_NONE - 1)); };
+  std::vector<uint32_t> w(GDMR_LOOP_STATS, 0);
+  w[GDMR_LOOP_NT] = nt;
+  w[GDMR_LOOP_NV] = nv;
+  w[GDMR_LOOP_ROOM] = steiner_room >= GDMR_NONE ? GDMR_NONE : static_cast<uint32_t>(steiner_room);
+  const double stop = mean_quality_stop > 0 ? mean_quality_stop : 0.0;
+  uint64_t bits;
+  std::memcpy(&bits, &stop, 8);
+  w[GDMR_LOOP_STOP_LO] = static_cast<uint32_t>(bits);
+  w[GDMR_LOOP_STOP_HI] = static_cast<uint32_t>(bits >> 32);
+  w[GDMR_LOOP_CAP_TRIS] = clamp32(cap.triangles);
+  w[GDMR_LOOP_CAP_VERTS] = clamp32(cap.vertices);
+  w[GDMR_LOOP_CAP_WORK] = clamp32(cap.work);
+  w[GDMR_LOOP_CAP_WINNERS] = clamp32(cap.winners);
+  return w;
+}
+
+// Stats record `k` of a state block read back after a submit.
+inline DeviceIteration resident_iteration(const uint32_t* loop, uint32_t k) {
+  const uint32_t* r = loop + GDMR_LOOP_STATS + GDMR_STAT_WORDS * k;
+  DeviceIteration it;
+  it.segment_phase = r[GDMR_STAT_SEGMENT_PHASE] != 0;
+  it.candidates = r[GDMR_STAT_CANDIDATES];
+  it.winners = r[GDMR_STAT_WINNERS];
+  it.flips = r[GDMR_STAT_FLIPS];
+  it.triangles = r[GDMR_STAT_TRIANGLES];
+  it.flip_rounds = r[GDMR_STAT_ROUNDS];
+  GpuCounters c{};
+  c.v[GDMR_CNT_POOR] = r[GDMR_STAT_POOR];
+  c.v[GDMR_CNT_EXEMPT] = r[GDMR_STAT_EXEMPT];
+  c.v[GDMR_CNT_REJECTED] = r[GDMR_STAT_REJECTED];
+  c.v[GDMR_CNT_WORST_RATIO] = r[GDMR_STAT_WORST_RATIO];
+  c.v[GDMR_CNT_QSUM_LO] = r[GDMR_STAT_QSUM_LO];
+  c.v[GDMR_CNT_QSUM_HI] = r[GDMR_STAT_QSUM_HI];
+  it.census = census_from_counters(c, loop[GDMR_LOOP_NT]);
+  return it;
+}
+
+// The plan of one resident iteration, as a list of steps both hosts record in order: a loop_plan step, a pass over
+// a dispatch slot, or scan_tiles (one workgroup). `round` numbers the flip rounds from 1 (odd rounds read the work
+// lists crossed: GDMR_PF_SWAP_WORK).
+struct ResidentStep {
+  enum class Kind { kPlan, kPass, kScanTiles } kind;
+  uint32_t plan = 0;  // GDMR_PLAN_* for kPlan
+  const char* pass = nullptr;  // the pass's shader / kernel name for kPass
+  uint32_t slot = 0;
+  uint32_t round = 0;
+  bool new_epoch = false;  // the pass starts a new epoch (as the host-driven passes' submits do)
+};
+inline const std::vector<ResidentStep>& resident_iteration_steps() {
+  static const std::vector<ResidentStep> steps = [] {
+    using K = ResidentStep::Kind;
+    std::vector<ResidentStep> s;
+    auto plan = [&](uint32_t p) { s.push_back({K::kPlan, p, nullptr, 0, 0, false}); };
+    auto pass = [&](const char* name, uint32_t slot, bool epoch, uint32_t round = 0) {
+      s.push_back({K::kPass, 0, name, slot, round, epoch});
+    };
+    plan(GDMR_PLAN_BEGIN);
+    pass("classify_segments", GDMR_SLOT_TRIS, true);
+    plan(GDMR_PLAN_SEGMENTS);
+    pass("census", GDMR_SLOT_CLASSIFY, true);
+    pass("classify_triangles", GDMR_SLOT_CLASSIFY, false);
+    plan(GDMR_PLAN_TRIANGLES);
+    pass("mis_claim", GDMR_SLOT_CANDS, false);
+    pass("mis_check", GDMR_SLOT_CANDS, false);
+    pass("scan_reduce", GDMR_SLOT_SCAN, false);
+    s.push_back({K::kScanTiles, 0, "scan_tiles", 0, 0, false});
+    pass("scan_emit", GDMR_SLOT_SCAN, false);
+    plan(GDMR_PLAN_EMITTED);
+    pass("insert", GDMR_SLOT_WINNERS, true);
+    pass("insert_link", GDMR_SLOT_WINNERS, false);
+    plan(GDMR_PLAN_INSERTED);
+    for (uint32_t r = 1; r <= kResidentFlipRounds; ++r) {
+      pass("flip_mark", GDMR_SLOT_WORK, true, r);
+      pass("flip_apply", GDMR_SLOT_WORK, false, r);
+      pass("flip_link", GDMR_SLOT_WORK, false, r);
+      plan(GDMR_PLAN_FLIPPED);
+    }
+    plan(GDMR_PLAN_END);
+    return s;
+  }();
+  return steps;
 }
 
 }  // namespace gdmr

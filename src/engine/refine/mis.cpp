@@ -141,10 +141,13 @@ uint64_t ClaimMis::claim_key(const Candidate& c) {
 }
 
 void ClaimMis::order_winners(const CandidateSet& set, std::vector<uint32_t>& winners) {
-  // Decreasing key = increasing complement; keys are unique, so the order is total.
+  // Winners' footprints are disjoint, so their first triangles are distinct and the order is total.
   static thread_local std::vector<MisRecord> recs, tmp;
   recs.resize(winners.size());
-  for (size_t k = 0; k < winners.size(); ++k) recs[k] = {~claim_key(set.cands[winners[k]]), 0, winners[k], 0, 0};
+  for (size_t k = 0; k < winners.size(); ++k) {
+    const Candidate& c = set.cands[winners[k]];
+    recs[k] = {set.footprint[c.fp_begin], 0, winners[k], 0, 0};
+  }
   sort_mis_records(recs, tmp);
   for (size_t k = 0; k < winners.size(); ++k) winners[k] = recs[k].index;
 }
@@ -164,7 +167,7 @@ const std::vector<uint32_t>& ClaimMis::select(const CandidateSet& set, uint32_t 
   for (size_t c = 0; c < n; ++c) {  // pass 2 (mis_check): a candidate holding all its triangles wins
     const Candidate& k = set.cands[c];
     const uint64_t key = claim_key(k);
-    bool all = true;
+    bool all = k.fp_count > 0;  // (every classify pass gives a footprint; one without could not be ordered)
     for (uint32_t i = 0; i < k.fp_count && all; ++i) all = claim_[set.footprint[k.fp_begin + i]] == key;
     if (all) winners_.push_back(static_cast<uint32_t>(c));
   }

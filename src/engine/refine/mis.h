@@ -36,13 +36,14 @@ class HostMis {
 // candidate claims its footprint triangles with its key (claim_key, layout.h), the largest key holding each
 // triangle; a candidate that holds its whole footprint wins. One round: an independent set, not a maximal one (a
 // candidate can lose to a claimant that itself loses elsewhere), but found in two parallel passes with no order.
-// The winners are returned in decreasing key order, the order every backend allocates their slots in, so all
-// backends build the same mesh.
+// The winners are returned in the order of their footprints' first triangles (the located triangle: distinct for
+// disjoint footprints), the order every backend allocates their slots in, so all backends build the same mesh. On
+// the GPU that order comes from a scan over the triangles (scan_reduce / scan_tiles / scan_emit), no sort.
 class ClaimMis {
  public:
   static uint64_t claim_key(const Candidate& c);
   const std::vector<uint32_t>& select(const CandidateSet& set, uint32_t num_triangles);
-  // Puts winners (indices into set.cands) in decreasing key order.
+  // Puts winners (indices into set.cands) in the order of their first footprint triangles.
   static void order_winners(const CandidateSet& set, std::vector<uint32_t>& winners);
 
  private:

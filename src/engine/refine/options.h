@@ -26,6 +26,14 @@ struct RefineOptions {
   // Also run the host's greedy MIS on every candidate set, only to report its size next to the device set's
   // (IterationStats::host_mis_winners; bench_backends --mis-sizes). Not timed as selection.
   bool compare_mis = false;
+  // With device_mis on a GPU backend: the GPU-resident loop (issue 6). Whole iterations (classify, claim MIS, slot
+  // allocation by a scan, insert, flip rounds) are recorded on the device with indirect dispatches that read their
+  // counts from a device state block; the host reads that small block once per batch of `resident_batch`
+  // iterations and never sees a candidate. false (--loop passes): the host drives each pass and reads its counts
+  // (the candidates still stay on the device). Backends without a resident loop (the serial reference) run the
+  // same rule pass by pass: the meshes are the same either way.
+  bool resident = true;
+  uint32_t resident_batch = 8;  // --batch: iterations recorded per submit in the resident loop (>= 1)
 };
 
 // Why refinement stopped. kResourceLimit: a backend pass hit a resource limit (the --gpu-memory budget, device

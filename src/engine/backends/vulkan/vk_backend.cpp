@@ -51,6 +51,16 @@ class VulkanBackend final : public VulkanBackendApi {
     flip_link_ = make("flip_link");
     mis_claim_ = make("mis_claim");
     mis_check_ = make("mis_check");
+    loop_plan_ = make("loop_plan");
+    scan_reduce_ = make("scan_reduce");
+    scan_tiles_ = make("scan_tiles");
+    scan_emit_ = make("scan_emit");
+    resident_passes_ = {{"classify_segments", classify_segments_.get()}, {"census", census_.get()},
+                        {"classify_triangles", classify_triangles_.get()}, {"mis_claim", mis_claim_.get()},
+                        {"mis_check", mis_check_.get()}, {"scan_reduce", scan_reduce_.get()},
+                        {"scan_emit", scan_emit_.get()}, {"insert", insert_.get()},
+                        {"insert_link", insert_link_.get()}, {"flip_mark", flip_mark_.get()},
+                        {"flip_apply", flip_apply_.get()}, {"flip_link", flip_link_.get()}};
     if (opt.profile) profiler_ = std::make_unique<Profiler>(*ctx_, 4096);
     // Candidates and footprints come back every iteration (hundreds of MiB at tens of millions of triangles):
     // a larger staging buffer on a real GPU means fewer chunked submits per download.
@@ -88,6 +98,7 @@ class VulkanBackend final : public VulkanBackendApi {
     table_dirty_ = true;
     work_count_ = 0;
     epoch_ = 0;
+    claims_dirty_ = true;  // mis_claim and win_at start undefined: the first resident batch clears them
     params_ = PassParams{};
     params_.ratio_bound2 = gpu_ratio_bound2(opt);
     params_.max_area = opt.max_area;
@@ -117,6 +128,7 @@ class VulkanBackend final : public VulkanBackendApi {
       ensure(GDMR_BUF_WINNERS, VkDeviceSize(4) * n);
       sync_table();
       const PassParams p = params(n);
+      claims_dirty_ = true;  // the claims stay (the resident loop expects clean ones)
       record([&](VkCommandBuffer cmd) {
         vkCmdFillBuffer(cmd, buf_[GDMR_BUF_MIS_CLAIM].handle(), 0, VkDeviceSize(8) * nt_, 0);
         clear_counters(cmd);  // its barrier also orders the fill above before the claims
@@ -136,6 +148,43 @@ class VulkanBackend final : public VulkanBackendApi {
   }
   uint64_t flip() override { return step("flip", [&] { return flip_impl(); }); }
   void fetch(Mesh& out) override { step("fetch", [&] { fetch_impl(out); }); }
+  bool run_resident(uint32_t iterations, uint64_t room, double stop, ResidentBatch& out) override {
+    step("resident loop", [&] { resident_impl(iterations, room, stop, out); });
+    return true;
+  }
+
+  // The GPU-resident loop: each submit records up to `iterations` whole iterations (resident_iteration_steps(),
+  // refine/gpu_host.h) with indirect dispatches, then copies the state block to the staging buffer; the host reads
+  // that block and, when the device halted the batch, grows buffers or finishes flips and submits again.
+  void resident_impl(uint32_t iterations, uint64_t room, double stop, ResidentBatch& out) {
+    iterations = std::min(iterations, kMaxResidentBatch);
+    std::vector<uint32_t> loop(GDMR_LOOP_WORDS(kMaxResidentBatch));
+    while (iterations > 0) {
+      const ResidentCapacity cap = reserve_resident();
+      const std::vector<uint32_t> init = resident_loop_block(nt_, nv_, room, stop, cap);
+      const VkDeviceSize loop_bytes = 4 * VkDeviceSize(GDMR_LOOP_WORDS(iterations));
+      StagingBuffer& st = ctx_->staging();
+      sync_table();
+      record([&](VkCommandBuffer cmd) {
+        vkCmdUpdateBuffer(cmd, buf_[GDMR_BUF_LOOP].handle(), 0, 4 * init.size(), init.data());
+        if (claims_dirty_) {
+          vkCmdFillBuffer(cmd, buf_[GDMR_BUF_MIS_CLAIM].handle(), 0, VK_WHOLE_SIZE, 0);
+          vkCmdFillBuffer(cmd, buf_[GDMR_BUF_WIN_AT].handle(), 0, VK_WHOLE_SIZE, 0);
+        }
+        transfer_to_compute_barrier(cmd);
+        for (uint32_t i = 0; i < iterations; ++i) record_resident_iteration(cmd);
+        compute_to_transfer_barrier(cmd);
+        const VkBufferCopy region{0, 0, loop_bytes};
+        vkCmdCopyBuffer(cmd, buf_[GDMR_BUF_LOOP].handle(), st.handle(), 1, &region);
+        transfer_to_host_barrier(cmd);
+      });
+      claims_dirty_ = false;
+      ++out.submits;
+      st.invalidate();
+      std::memcpy(loop.data(), st.mapped(), loop_bytes);
+      if (resident_outcome(loop.data(), iterations, room, out)) return;
+    }
+  }
 
   void insert_impl(const CandidateSet& set, std::span<const uint32_t> winners) {
     if (winners.empty()) return;
@@ -323,7 +372,7 @@ class VulkanBackend final : public VulkanBackendApi {
   }
   void dispatch(VkCommandBuffer cmd, ComputePipeline& pipe, const char* name, const PassParams& p) {
     if (p.n == 0) return;
-    passes_in_submit_ += (passes_in_submit_.empty() ? "" : ", ") + std::string(name);
+    note_pass(name);
     if (profiler_) profiler_->begin(cmd, name);
     pipe.push(cmd, p);
     pipe.dispatch(cmd, pipe.groups_for(p.n));
@@ -366,11 +415,122 @@ class VulkanBackend final : public VulkanBackendApi {
 
   TriangleCensus census_of(const Counters& c) const { return census_from_counters(c, nt_); }
 
+  // Capacities for a resident batch: 1.5x the mesh now (the device halts for more), work lists for any flip round.
+  ResidentCapacity reserve_resident() {
+    reserve(nv_ + nv_ / 2 + 1024, nt_ + nt_ / 2 + 1024);
+    ResidentCapacity cap;
+    cap.triangles = UINT64_MAX;
+    cap.vertices = UINT64_MAX;
+    for (uint32_t b = 0; b < GDMR_NUM_BUFFERS; ++b) {
+      if (kGpuBuffers[b].per == GpuPer::kTriangle) cap.triangles = std::min<uint64_t>(cap.triangles, buf_[b].size() / kGpuBuffers[b].bytes);
+      if (kGpuBuffers[b].per == GpuPer::kVertex) cap.vertices = std::min<uint64_t>(cap.vertices, buf_[b].size() / kGpuBuffers[b].bytes);
+    }
+    for (uint32_t b : {GDMR_BUF_WORK_IN, GDMR_BUF_WORK_OUT, GDMR_BUF_WORK_FLAG}) ensure(b, 4 * (2 * cap.triangles + 64));
+    ensure(GDMR_BUF_SCAN, 8 * gpu_scan_tiles(cap.triangles));
+    cap.work = std::min({buf_[GDMR_BUF_WORK_IN].size(), buf_[GDMR_BUF_WORK_OUT].size(), buf_[GDMR_BUF_WORK_FLAG].size()}) / 4;
+    cap.winners = buf_[GDMR_BUF_WINNERS].size() / 16;
+    return cap;
+  }
+
+  // Reads a batch's state block: appends its completed iterations to `out` and acts on its halt. Returns true when
+  // the batch is over (all iterations done, or a stop the driver must see); false to submit again.
+  bool resident_outcome(const uint32_t* loop, uint32_t& iterations, uint64_t& room, ResidentBatch& out) {
+    const uint32_t done = loop[GDMR_LOOP_DONE];
+    for (uint32_t k = 0; k < done; ++k) {
+      out.iterations.push_back(resident_iteration(loop, k));
+      if (room != UINT64_MAX) room -= out.iterations.back().winners;
+    }
+    iterations -= done;
+    nt_ = loop[GDMR_LOOP_NT];
+    nv_ = loop[GDMR_LOOP_NV];
+    switch (loop[GDMR_LOOP_HALT]) {
+      case GDMR_HALT_NONE: return iterations == 0;
+      case GDMR_HALT_CONVERGED:
+      case GDMR_HALT_MEAN_QUALITY:
+        out.halt = loop[GDMR_LOOP_HALT] == GDMR_HALT_CONVERGED ? ResidentBatch::Halt::kConverged : ResidentBatch::Halt::kMeanQuality;
+        out.last_census = resident_iteration(loop, done).census;
+        return true;
+      case GDMR_HALT_STEINER: out.halt = ResidentBatch::Halt::kSteinerCap; return true;
+      case GDMR_HALT_GROW: {
+        claims_dirty_ = true;  // the halt may have come after the claims
+        const Counters c = read_counters();
+        if (c.pools_overflowed()) {
+          ensure(GDMR_BUF_CANDS, VkDeviceSize(56) * c.v[GDMR_CNT_CANDS] + 56);
+          ensure(GDMR_BUF_FOOTPRINT, VkDeviceSize(4) * c.v[GDMR_CNT_FOOTPRINT] + 4);
+        }
+        const uint32_t need_w = loop[GDMR_LOOP_NEED_WINNERS];
+        if (loop[GDMR_LOOP_NEED_TRIS] > GDMR_MAX_TRIANGLES)
+          throw LimitError("mesh would exceed the 2^30 triangles an edge reference can address");
+        reserve(std::max(loop[GDMR_LOOP_NEED_VERTS], nv_), std::max(loop[GDMR_LOOP_NEED_TRIS], nt_));
+        ensure(GDMR_BUF_WINNERS, VkDeviceSize(16) * need_w);
+        for (uint32_t b : {GDMR_BUF_WORK_IN, GDMR_BUF_WORK_OUT, GDMR_BUF_WORK_FLAG}) ensure(b, VkDeviceSize(4) * 6 * need_w);
+        return false;
+      }
+      case GDMR_HALT_FLIPS: {
+        // The last iteration's flip rounds ran out (an even number: its work list is in WORK_OUT).
+        swap_work(loop[GDMR_LOOP_PENDING_WORK]);
+        out.iterations.back().flips += flip_impl();
+        if (loop[GDMR_LOOP_CAPPED]) {
+          out.halt = ResidentBatch::Halt::kSteinerCap;
+          return true;
+        }
+        return iterations == 0;
+      }
+    }
+    throw std::logic_error("resident loop: a flip work list overflowed its capacity (halt " +
+                           std::to_string(loop[GDMR_LOOP_HALT]) + ")");
+  }
+
+  void record_resident_iteration(VkCommandBuffer cmd) {
+    PassParams p = params(0);
+    p.flags |= GDMR_PF_RESIDENT;
+    p.work_capacity = static_cast<uint32_t>(
+        std::min({buf_[GDMR_BUF_WORK_IN].size(), buf_[GDMR_BUF_WORK_OUT].size()}) / 4);
+    for (const ResidentStep& s : resident_iteration_steps()) {
+      if (s.new_epoch) p.epoch = ++epoch_;
+      PassParams q = p;
+      switch (s.kind) {
+        case ResidentStep::Kind::kPlan:
+          q.n = s.plan;
+          loop_plan_->push(cmd, q);
+          loop_plan_->dispatch(cmd, 1);
+          compute_barrier(cmd);
+          break;
+        case ResidentStep::Kind::kScanTiles:
+          note_pass(s.pass);
+          if (profiler_) profiler_->begin(cmd, s.pass);
+          scan_tiles_->push(cmd, q);
+          scan_tiles_->dispatch(cmd, 1);
+          compute_barrier(cmd);
+          if (profiler_) profiler_->end(cmd, s.pass);
+          break;
+        case ResidentStep::Kind::kPass: {
+          ComputePipeline* pipe = resident_passes_.at(s.pass);
+          q.base = s.slot;
+          if (s.round % 2 == 1) q.flags |= GDMR_PF_SWAP_WORK;
+          note_pass(s.pass);
+          if (profiler_) profiler_->begin(cmd, s.pass);
+          pipe->push(cmd, q);
+          pipe->dispatch_indirect(cmd, buf_[GDMR_BUF_LOOP].handle(), 16 * VkDeviceSize(s.slot));
+          compute_barrier(cmd);
+          if (profiler_) profiler_->end(cmd, s.pass);
+          break;
+        }
+      }
+    }
+  }
+  void note_pass(const char* name) {
+    if (passes_in_submit_.find(name) != std::string::npos) return;
+    passes_in_submit_ += (passes_in_submit_.empty() ? "" : ", ") + std::string(name);
+  }
+
   VulkanBackendOptions opt_;
   std::unique_ptr<VkContext> owned_ctx_;
   VkContext* ctx_ = nullptr;
   std::unique_ptr<ComputePipeline> classify_segments_, classify_triangles_, census_, insert_, insert_link_, flip_mark_,
-      flip_apply_, flip_link_, mis_claim_, mis_check_;
+      flip_apply_, flip_link_, mis_claim_, mis_check_, loop_plan_, scan_reduce_, scan_tiles_, scan_emit_;
+  std::map<std::string, ComputePipeline*> resident_passes_;  // the passes of resident_iteration_steps(), by name
+  bool claims_dirty_ = false;  // mis_claim / win_at hold marks the resident loop must clear first
   std::unique_ptr<Profiler> profiler_;
   std::map<std::string, PassProfile> profile_;
   std::string passes_in_submit_;  // names of the passes recorded in the current submit, for error messages

@@ -9,6 +9,7 @@
 
 #include "backends/vulkan/vk_check.h"
 #include "backends/vulkan/vk_context.h"
+#include "backends/vulkan/vk_pipeline.h"
 
 namespace gdmr {
 namespace {
@@ -91,14 +92,6 @@ void full_barrier(VkCommandBuffer cmd) {
   mb.dstAccessMask = VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT;
   vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 1, &mb, 0,
                        nullptr, 0, nullptr);
-}
-
-void transfer_to_host_barrier(VkCommandBuffer cmd) {
-  VkMemoryBarrier mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-  mb.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-  mb.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &mb, 0, nullptr, 0,
-                       nullptr);
 }
 
 void require_valid(const VkBufferBox& b, const char* what) {

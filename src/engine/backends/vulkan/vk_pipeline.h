@@ -65,6 +65,8 @@ void compute_barrier(VkCommandBuffer cmd);
 void transfer_to_compute_barrier(VkCommandBuffer cmd);
 // Dispatches -> later copies (e.g. reading a counter back in the same command buffer).
 void compute_to_transfer_barrier(VkCommandBuffer cmd);
+// Copies -> host reads of a mapped buffer after the submit's fence.
+void transfer_to_host_barrier(VkCommandBuffer cmd);
 
 // Named GPU timestamps around passes. Usage per recording:
 //   prof.reset(cmd); prof.begin(cmd, "classify"); ...dispatch...; prof.end(cmd, "classify"); ... submit, wait;
