@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "core/layout.h"
 #include "refine/backend.h"
 #include "refine/candidates.h"
@@ -263,6 +264,81 @@ inline const std::vector<ResidentStep>& resident_iteration_steps() {
     return s;
   }();
   return steps;
+}
+
+// The host side of a resident batch for either GPU host `B`, which provides: buffer_bytes(b), ensure(b, bytes),
+// reserve(vertices, triangles), read_counters(), swap_work(count), flip_impl(), set_counts(nt, nv),
+// mark_claims_dirty(), num_triangles(), num_vertices().
+
+// Capacities for a batch: 1.5x the mesh now (the device halts for more), work lists long enough for any flip round
+// (a round queues at most 4 edges per flip, and a flip takes two triangles).
+template <class B>
+ResidentCapacity reserve_resident(B& b) {
+  const uint64_t nt = b.num_triangles(), nv = b.num_vertices();
+  b.reserve(static_cast<uint32_t>(std::min<uint64_t>(nv + nv / 2 + 1024, GDMR_NONE - 1)),
+            static_cast<uint32_t>(std::min<uint64_t>(nt + nt / 2 + 1024, GDMR_MAX_TRIANGLES)));
+  ResidentCapacity cap;
+  cap.triangles = cap.vertices = UINT64_MAX;
+  for (uint32_t k = 0; k < GDMR_NUM_BUFFERS; ++k) {
+    const uint64_t n = b.buffer_bytes(k) / kGpuBuffers[k].bytes;
+    if (kGpuBuffers[k].per == GpuPer::kTriangle) cap.triangles = std::min(cap.triangles, n);
+    if (kGpuBuffers[k].per == GpuPer::kVertex) cap.vertices = std::min(cap.vertices, n);
+  }
+  for (uint32_t k : {GDMR_BUF_WORK_IN, GDMR_BUF_WORK_OUT, GDMR_BUF_WORK_FLAG}) b.ensure(k, 4 * (2 * cap.triangles + 64));
+  b.ensure(GDMR_BUF_SCAN, 8 * gpu_scan_tiles(cap.triangles));
+  cap.work = std::min({b.buffer_bytes(GDMR_BUF_WORK_IN), b.buffer_bytes(GDMR_BUF_WORK_OUT), b.buffer_bytes(GDMR_BUF_WORK_FLAG)}) / 4;
+  cap.winners = b.buffer_bytes(GDMR_BUF_WINNERS) / 16;
+  return cap;
+}
+
+// Reads a batch's state block (read back after the submit): appends its completed iterations to `out` and acts on
+// its halt. Returns true when the batch is over (all iterations done, or a stop the driver must see); false when
+// the host must submit again (`iterations` and `room` then count what is left).
+template <class B>
+bool resident_outcome(B& b, const uint32_t* loop, uint32_t& iterations, uint64_t& room, ResidentBatch& out) {
+  const uint32_t done = loop[GDMR_LOOP_DONE];
+  for (uint32_t k = 0; k < done; ++k) {
+    out.iterations.push_back(resident_iteration(loop, k));
+    if (room != UINT64_MAX) room -= std::min<uint64_t>(room, out.iterations.back().winners);
+  }
+  iterations -= done;
+  b.set_counts(loop[GDMR_LOOP_NT], loop[GDMR_LOOP_NV]);
+  switch (loop[GDMR_LOOP_HALT]) {
+    case GDMR_HALT_NONE: return iterations == 0;
+    case GDMR_HALT_CONVERGED:
+    case GDMR_HALT_MEAN_QUALITY:
+      out.halt = loop[GDMR_LOOP_HALT] == GDMR_HALT_CONVERGED ? ResidentBatch::Halt::kConverged
+                                                             : ResidentBatch::Halt::kMeanQuality;
+      out.last_census = resident_iteration(loop, done).census;
+      return true;
+    case GDMR_HALT_STEINER: out.halt = ResidentBatch::Halt::kSteinerCap; return true;
+    case GDMR_HALT_GROW: {
+      b.mark_claims_dirty();  // the halt may have come after the claims
+      const GpuCounters c = b.read_counters();
+      if (c.pools_overflowed()) {
+        b.ensure(GDMR_BUF_CANDS, uint64_t(56) * c.v[GDMR_CNT_CANDS] + 56);
+        b.ensure(GDMR_BUF_FOOTPRINT, uint64_t(4) * c.v[GDMR_CNT_FOOTPRINT] + 4);
+      }
+      if (loop[GDMR_LOOP_NEED_TRIS] > GDMR_MAX_TRIANGLES)
+        throw LimitError("mesh would exceed the 2^30 triangles an edge reference can address");
+      b.reserve(std::max(loop[GDMR_LOOP_NEED_VERTS], loop[GDMR_LOOP_NV]), std::max(loop[GDMR_LOOP_NEED_TRIS], loop[GDMR_LOOP_NT]));
+      const uint64_t need_w = loop[GDMR_LOOP_NEED_WINNERS];
+      b.ensure(GDMR_BUF_WINNERS, 16 * need_w);
+      for (uint32_t k : {GDMR_BUF_WORK_IN, GDMR_BUF_WORK_OUT, GDMR_BUF_WORK_FLAG}) b.ensure(k, 4 * 6 * need_w);
+      return false;
+    }
+    case GDMR_HALT_FLIPS:
+      // The last iteration's recorded flip rounds ran out (an even number of them: its work list is in WORK_OUT).
+      b.swap_work(loop[GDMR_LOOP_PENDING_WORK]);
+      out.iterations.back().flips += b.flip_impl();
+      if (loop[GDMR_LOOP_CAPPED]) {
+        out.halt = ResidentBatch::Halt::kSteinerCap;
+        return true;
+      }
+      return iterations == 0;
+  }
+  throw std::logic_error("resident loop: a flip work list overflowed its capacity (halt " +
+                         std::to_string(loop[GDMR_LOOP_HALT]) + ")");
 }
 
 }  // namespace gdmr

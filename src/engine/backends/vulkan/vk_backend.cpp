@@ -160,7 +160,7 @@ class VulkanBackend final : public VulkanBackendApi {
     iterations = std::min(iterations, kMaxResidentBatch);
     std::vector<uint32_t> loop(GDMR_LOOP_WORDS(kMaxResidentBatch));
     while (iterations > 0) {
-      const ResidentCapacity cap = reserve_resident();
+      const ResidentCapacity cap = reserve_resident(*this);
       const std::vector<uint32_t> init = resident_loop_block(nt_, nv_, room, stop, cap);
       const VkDeviceSize loop_bytes = 4 * VkDeviceSize(GDMR_LOOP_WORDS(iterations));
       StagingBuffer& st = ctx_->staging();
@@ -182,7 +182,7 @@ class VulkanBackend final : public VulkanBackendApi {
       ++out.submits;
       st.invalidate();
       std::memcpy(loop.data(), st.mapped(), loop_bytes);
-      if (resident_outcome(loop.data(), iterations, room, out)) return;
+      if (resident_outcome(*this, loop.data(), iterations, room, out)) return;
     }
   }
 
@@ -256,6 +256,14 @@ class VulkanBackend final : public VulkanBackendApi {
   uint32_t num_triangles() const override { return nt_; }
   uint32_t num_vertices() const override { return nv_; }
 
+  // For the resident loop's host side shared with CUDA (refine/gpu_host.h reserve_resident, resident_outcome).
+  uint64_t buffer_bytes(uint32_t b) const { return buf_[b].size(); }
+  void set_counts(uint32_t nt, uint32_t nv) {
+    nt_ = nt;
+    nv_ = nv;
+  }
+  void mark_claims_dirty() { claims_dirty_ = true; }
+
   std::vector<PassProfile> profile() const override {
     std::vector<PassProfile> out;
     for (auto& [name, p] : profile_) out.push_back(p);
@@ -286,7 +294,6 @@ class VulkanBackend final : public VulkanBackendApi {
     return total;
   }
 
- private:
   PassParams params(uint32_t n) const {
     PassParams p = params_;
     p.table = table_.device_address();
@@ -415,71 +422,7 @@ class VulkanBackend final : public VulkanBackendApi {
 
   TriangleCensus census_of(const Counters& c) const { return census_from_counters(c, nt_); }
 
-  // Capacities for a resident batch: 1.5x the mesh now (the device halts for more), work lists for any flip round.
-  ResidentCapacity reserve_resident() {
-    reserve(nv_ + nv_ / 2 + 1024, nt_ + nt_ / 2 + 1024);
-    ResidentCapacity cap;
-    cap.triangles = UINT64_MAX;
-    cap.vertices = UINT64_MAX;
-    for (uint32_t b = 0; b < GDMR_NUM_BUFFERS; ++b) {
-      if (kGpuBuffers[b].per == GpuPer::kTriangle) cap.triangles = std::min<uint64_t>(cap.triangles, buf_[b].size() / kGpuBuffers[b].bytes);
-      if (kGpuBuffers[b].per == GpuPer::kVertex) cap.vertices = std::min<uint64_t>(cap.vertices, buf_[b].size() / kGpuBuffers[b].bytes);
-    }
-    for (uint32_t b : {GDMR_BUF_WORK_IN, GDMR_BUF_WORK_OUT, GDMR_BUF_WORK_FLAG}) ensure(b, 4 * (2 * cap.triangles + 64));
-    ensure(GDMR_BUF_SCAN, 8 * gpu_scan_tiles(cap.triangles));
-    cap.work = std::min({buf_[GDMR_BUF_WORK_IN].size(), buf_[GDMR_BUF_WORK_OUT].size(), buf_[GDMR_BUF_WORK_FLAG].size()}) / 4;
-    cap.winners = buf_[GDMR_BUF_WINNERS].size() / 16;
-    return cap;
-  }
-
-  // Reads a batch's state block: appends its completed iterations to `out` and acts on its halt. Returns true when
-  // the batch is over (all iterations done, or a stop the driver must see); false to submit again.
-  bool resident_outcome(const uint32_t* loop, uint32_t& iterations, uint64_t& room, ResidentBatch& out) {
-    const uint32_t done = loop[GDMR_LOOP_DONE];
-    for (uint32_t k = 0; k < done; ++k) {
-      out.iterations.push_back(resident_iteration(loop, k));
-      if (room != UINT64_MAX) room -= out.iterations.back().winners;
-    }
-    iterations -= done;
-    nt_ = loop[GDMR_LOOP_NT];
-    nv_ = loop[GDMR_LOOP_NV];
-    switch (loop[GDMR_LOOP_HALT]) {
-      case GDMR_HALT_NONE: return iterations == 0;
-      case GDMR_HALT_CONVERGED:
-      case GDMR_HALT_MEAN_QUALITY:
-        out.halt = loop[GDMR_LOOP_HALT] == GDMR_HALT_CONVERGED ? ResidentBatch::Halt::kConverged : ResidentBatch::Halt::kMeanQuality;
-        out.last_census = resident_iteration(loop, done).census;
-        return true;
-      case GDMR_HALT_STEINER: out.halt = ResidentBatch::Halt::kSteinerCap; return true;
-      case GDMR_HALT_GROW: {
-        claims_dirty_ = true;  // the halt may have come after the claims
-        const Counters c = read_counters();
-        if (c.pools_overflowed()) {
-          ensure(GDMR_BUF_CANDS, VkDeviceSize(56) * c.v[GDMR_CNT_CANDS] + 56);
-          ensure(GDMR_BUF_FOOTPRINT, VkDeviceSize(4) * c.v[GDMR_CNT_FOOTPRINT] + 4);
-        }
-        const uint32_t need_w = loop[GDMR_LOOP_NEED_WINNERS];
-        if (loop[GDMR_LOOP_NEED_TRIS] > GDMR_MAX_TRIANGLES)
-          throw LimitError("mesh would exceed the 2^30 triangles an edge reference can address");
-        reserve(std::max(loop[GDMR_LOOP_NEED_VERTS], nv_), std::max(loop[GDMR_LOOP_NEED_TRIS], nt_));
-        ensure(GDMR_BUF_WINNERS, VkDeviceSize(16) * need_w);
-        for (uint32_t b : {GDMR_BUF_WORK_IN, GDMR_BUF_WORK_OUT, GDMR_BUF_WORK_FLAG}) ensure(b, VkDeviceSize(4) * 6 * need_w);
-        return false;
-      }
-      case GDMR_HALT_FLIPS: {
-        // The last iteration's flip rounds ran out (an even number: its work list is in WORK_OUT).
-        swap_work(loop[GDMR_LOOP_PENDING_WORK]);
-        out.iterations.back().flips += flip_impl();
-        if (loop[GDMR_LOOP_CAPPED]) {
-          out.halt = ResidentBatch::Halt::kSteinerCap;
-          return true;
-        }
-        return iterations == 0;
-      }
-    }
-    throw std::logic_error("resident loop: a flip work list overflowed its capacity (halt " +
-                           std::to_string(loop[GDMR_LOOP_HALT]) + ")");
-  }
+ private:
 
   void record_resident_iteration(VkCommandBuffer cmd) {
     PassParams p = params(0);
