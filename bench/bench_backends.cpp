@@ -3,8 +3,8 @@
 // memory), with the per-pass GPU profile. Writes a markdown table to stdout and appends CSV rows.
 //
 //   bench_backends INPUT ANGLE AREA [AREA ...] [--backends cpu,vulkan,cuda] [--mis host,device,device-passes]
-//                  [--batch N] [--cpu-max-triangles N] [--cgal-max-triangles N] [--no-check] [--csv FILE]
-//                  [--mis-sizes FILE]
+//                  [--batch N] [--cpu-max-triangles N] [--cgal-max-triangles N] [--no-check] [--check-distinct]
+//                  [--csv FILE] [--mis-sizes FILE]
 // --mis: the independent-set modes to run each backend with, a comma list of
 //     host           the host's greedy MIS (the paper's method; rows "vulkan")
 //     device         device-side MIS in the GPU-resident loop (RefineOptions::resident; rows "vulkan/device-mis")
@@ -15,9 +15,15 @@
 // --cpu-max-triangles / --cgal-max-triangles: skip the serial reference / CGAL's mesher where the mesh is expected to
 //   be larger (0: never run it). The expectation is the triangle count of a row already run at this area, else
 //   1.6 x domain area / area (-q30 meshes of Lake Superior and the square with holes have 1.54 and 1.58 x that).
+// --check-distinct: at each area, the first mesh of each MIS rule (host; device and device-passes share one) goes
+//   through the exact checker and is kept; a later mesh of that rule that is bit-identical to it (the expected
+//   outcome: the tests assert it) gets its verdict instead of a second check ("identical to <backend>, check ok"),
+//   one that differs is checked too. Halves the checking at 100M triangles, where one check takes about a minute.
 // --mis-sizes: per iteration, the device-side MIS's set size next to the host greedy MIS's on the same candidates
 // (an untimed serial run with RefineOptions::compare_mis per area; the device sets are the same on every backend).
 //
+// "vs cpu" divides the serial reference's time by the row's, for the same MIS rule (the serial device-MIS run makes the
+// device rows' mesh), else (marked *) the serial host-MIS run.
 // Every row reports triangles per second (end to end), the device memory the GPU backend held at the end of the run
 // in bytes per triangle, the time of the exact checker (not counted in the end-to-end time) and the process's peak
 // resident host memory so far.
@@ -34,6 +40,7 @@
 #include "cgal_mesher.h"
 #include "check/checker.h"
 #include "check/quality_stats.h"
+#include "core/mesh.h"
 #include "io/poly_reader.h"
 #include "io/pslg_validate.h"
 #include "refine/driver.h"
@@ -73,6 +80,25 @@ uint64_t peak_rss_bytes() {
   getrusage(RUSAGE_SELF, &u);
   return static_cast<uint64_t>(u.ru_maxrss) * 1024;
 }
+
+template <class T>
+bool same_array(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+// The same mesh, bit for bit: coordinates, vertex kinds, triangles, their neighbours and subsegment marks (as
+// bench_paper_table compares them).
+bool same_mesh(const Mesh& a, const Mesh& b) {
+  return same_array(a.points, b.points) && same_array(a.vert_kind, b.vert_kind) && same_array(a.tri_v, b.tri_v) &&
+         same_array(a.tri_n, b.tri_n) && same_array(a.tri_seg, b.tri_seg);
+}
+
+// --check-distinct: the first checked mesh of one MIS rule at the current area, with its verdict.
+struct CheckedMesh {
+  std::string backend, verdict;  // verdict: ", check ok" or ", CHECK FAILED: ..."
+  double min_angle = 0;
+  Mesh mesh;
+};
 
 std::unique_ptr<Backend> make(const std::string& name, std::string& device) {
   if (name == "cpu") {
@@ -121,8 +147,9 @@ std::string profile_of(Backend& b) {
   return s.str();
 }
 
+// checked: with --check-distinct, the kept mesh of this row's MIS rule at this area (empty backend: none yet).
 Row run_gdmr(const std::string& name, const std::string& input, double angle, double area, bool check, Mis mis,
-             uint32_t batch) {
+             uint32_t batch, CheckedMesh* checked) {
   Row row;
   row.backend = name + mis_suffix(mis);
   row.mis = mis_name(mis);
@@ -143,24 +170,31 @@ Row run_gdmr(const std::string& name, const std::string& input, double angle, do
   opt.resident = mis == Mis::kDevice;
   if (batch > 0) opt.resident_batch = batch;
   if (mis == Mis::kDevice && name != "cpu") row.batch = opt.resident_batch;  // the serial reference has no batches
-  Refiner r(*backend, init.mesh, opt);
-  const RefineReport& rep = r.run();  // ends with the mesh fetched into host memory
-  row.seconds = sw.wall();
-  row.triangles = init.mesh.num_triangles();
-  row.iterations = rep.iterations;
-  row.classify = rep.seconds_classify;
-  row.select = rep.seconds_select;
-  row.insert = rep.seconds_insert;
-  row.flip = rep.seconds_flip;
-  row.profile = profile_of(*backend);
+  {
+    Refiner r(*backend, init.mesh, opt);
+    const RefineReport& rep = r.run();  // ends with the mesh fetched into host memory
+    row.seconds = sw.wall();
+    row.iterations = rep.iterations;
+    row.classify = rep.seconds_classify;
+    row.select = rep.seconds_select;
+    row.insert = rep.seconds_insert;
+    row.flip = rep.seconds_flip;
+    row.status = to_string(rep.stop);
+    row.profile = profile_of(*backend);
 #ifdef GDMR_HAVE_VULKAN
-  if (auto* v = dynamic_cast<VulkanBackendApi*>(backend.get())) row.device_bytes = v->device_bytes();
+    if (auto* v = dynamic_cast<VulkanBackendApi*>(backend.get())) row.device_bytes = v->device_bytes();
 #endif
 #ifdef GDMR_HAVE_CUDA
-  if (auto* c = dynamic_cast<CudaBackendApi*>(backend.get())) row.device_bytes = c->device_bytes();
+    if (auto* c = dynamic_cast<CudaBackendApi*>(backend.get())) row.device_bytes = c->device_bytes();
 #endif
-  row.status = to_string(rep.stop);
-  if (check) {
+  }  // the Refiner is done with init.mesh (which --check-distinct may keep)
+  backend.reset();  // device memory and the backend's host staging go before the check
+  row.triangles = init.mesh.num_triangles();
+  if (check && checked && !checked->backend.empty() && same_mesh(checked->mesh, init.mesh)) {
+    row.status += ", identical to " + checked->backend + checked->verdict;  // the same mesh, the same verdict
+    row.min_angle = checked->min_angle;
+  } else if (check) {
+    if (checked && !checked->backend.empty()) row.status += ", differs from " + checked->backend + "'s mesh";
     CheckOptions c;
     c.pslg = &p;
     c.min_angle_deg = angle;
@@ -169,8 +203,15 @@ Row run_gdmr(const std::string& name, const std::string& input, double angle, do
     Stopwatch cw;
     const CheckReport cr = check_mesh(init.mesh, c);
     row.check_seconds = cw.wall();
-    row.status += cr.ok ? ", check ok" : ", CHECK FAILED: " + cr.summary().substr(0, 200);
+    const std::string verdict = cr.ok ? ", check ok" : ", CHECK FAILED: " + cr.summary().substr(0, 200);
+    row.status += verdict;
     row.min_angle = cr.min_angle_deg;  // the same measure as quality_stats' (a second pass costs ~30 s at 100M)
+    if (checked && checked->backend.empty()) {
+      checked->backend = row.backend;
+      checked->verdict = verdict;
+      checked->min_angle = row.min_angle;
+      checked->mesh = std::move(init.mesh);
+    }
   } else {
     row.min_angle = quality_stats(init.mesh).min_angle_deg;
   }
@@ -270,7 +311,7 @@ int main(int argc, char** argv) {
   std::string backends = "cpu,vulkan,cuda", csv = "bench/results/backends.csv", mis = "host", mis_sizes;
   uint64_t cgal_max = 5'000'000, cpu_max = UINT64_MAX;
   uint32_t batch = 0;  // 0: RefineOptions' default
-  bool check = true;
+  bool check = true, check_distinct = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--backends" && i + 1 < argc) backends = argv[++i];
@@ -284,6 +325,7 @@ int main(int argc, char** argv) {
       }
     }
     else if (a == "--no-check") check = false;
+    else if (a == "--check-distinct") check_distinct = true;
     else if (a == "--csv" && i + 1 < argc) csv = argv[++i];
     else if (a == "--mis" && i + 1 < argc) mis = argv[++i];
     else if (a == "--mis-sizes" && i + 1 < argc) mis_sizes = argv[++i];
@@ -302,7 +344,7 @@ int main(int argc, char** argv) {
   if (pos.size() < 3) {
     std::fprintf(stderr, "usage: bench_backends INPUT ANGLE AREA [AREA ...] [--backends cpu,vulkan,cuda] "
                          "[--mis host,device,device-passes] [--batch N] [--cpu-max-triangles N] "
-                         "[--cgal-max-triangles N] [--no-check] [--csv FILE] [--mis-sizes FILE]\n");
+                         "[--cgal-max-triangles N] [--no-check] [--check-distinct] [--csv FILE] [--mis-sizes FILE]\n");
     return 2;
   }
   const std::string input = pos[0];
@@ -315,9 +357,11 @@ int main(int argc, char** argv) {
   std::printf("| --- | ---: | ---: | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n");
   std::vector<Row> all;
   std::vector<std::string> notes;  // printed under the table
+  bool starred = false;
   for (size_t k = 2; k < pos.size(); ++k) {
     const double area = std::stod(pos[k]);
     std::vector<Row> rows;
+    CheckedMesh checked[2];  // --check-distinct: per MIS rule (host, device), freed at the next area
     // The mesh size this area gives: a row already run here, else the domain-area estimate.
     auto expected = [&]() -> uint64_t {
       if (!rows.empty()) return rows.front().triangles;
@@ -337,7 +381,8 @@ int main(int argc, char** argv) {
         if (n == "cpu" && m == Mis::kDevicePasses && ran_device) continue;
         if (m == Mis::kDevice) ran_device = true;
         try {
-          rows.push_back(run_gdmr(n, input, angle, area, check, m, batch));
+          CheckedMesh* c = check_distinct ? &checked[m == Mis::kHost ? 0 : 1] : nullptr;
+          rows.push_back(run_gdmr(n, input, angle, area, check, m, batch, c));
           append_row(csv, input, angle, rows.back());
         } catch (const std::exception& e) {
           std::fprintf(stderr, "%s (%s): %s (skipped)\n", n.c_str(), mis_name(m), e.what());
@@ -349,21 +394,35 @@ int main(int argc, char** argv) {
       rows.push_back(run_cgal(input, angle, area));
       append_row(csv, input, angle, rows.back());
     }
-    double cpu_s = 0;
-    for (const Row& r : rows)
-      if (r.backend == "cpu") cpu_s = r.seconds;
+    // vs cpu: against the serial reference's row of the same MIS rule (the same mesh), else its host-MIS row (*).
+    double cpu_host = 0, cpu_device = 0;
+    for (const Row& r : rows) {
+      if (r.backend == "cpu") cpu_host = r.seconds;
+      if (r.backend == "cpu/device-mis" || r.backend == "cpu/device-passes") cpu_device = r.seconds;
+    }
     for (const Row& r : rows) {
       const bool gpu = r.device_bytes > 0;
+      const bool device_rule = r.mis == "device" || r.mis == "device-passes";
+      const double same = device_rule ? cpu_device : cpu_host, cpu_s = same > 0 ? same : cpu_host;
+      std::string vs = "-";
+      if (cpu_s > 0) {
+        vs = num(cpu_s / r.seconds, cpu_s / r.seconds < 10 ? 2 : 1) + "x";
+        if (same == 0) {
+          vs += "*";
+          starred = true;
+        }
+      }
       std::printf("| %s | %g | %g | %s | %s | %llu | %llu | %.3f | %.2f | %s | %.2f | %s | %s | %s | %s |\n", input.c_str(),
                   angle, area, r.backend.c_str(), r.device.c_str(), (unsigned long long)r.triangles,
                   (unsigned long long)r.iterations, r.seconds, r.tri_per_s() / 1e6,
-                  cpu_s > 0 ? (std::to_string(cpu_s / r.seconds).substr(0, 5) + "x").c_str() : "-", r.min_angle,
+                  vs.c_str(), r.min_angle,
                   gpu ? num(r.device_bytes / 1048576.0, 1).c_str() : "-", gpu ? num(r.bytes_per_triangle(), 1).c_str() : "-",
                   r.backend == "cgal" || !check ? "-" : num(r.check_seconds, 2).c_str(), r.status.c_str());
       std::fflush(stdout);
       all.push_back(r);
     }
   }
+  if (starred) notes.push_back("- vs cpu: the serial reference's time for the same MIS rule (the same mesh); * its host-MIS time");
   if (!notes.empty()) std::printf("\n");
   for (const std::string& n : notes) std::printf("%s\n", n.c_str());
   if (!mis_sizes.empty()) {
