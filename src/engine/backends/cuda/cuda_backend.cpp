@@ -118,6 +118,7 @@ class CudaBackend final : public CudaBackendApi {
     if (opt.sizing) buf_[GDMR_BUF_SIZING].upload(std::span<const double>(opt.sizing->data()));
     work_count_ = 0;
     epoch_ = 0;
+    claims_dirty_ = false;  // CudaBuffer zero-fills: mis_claim and win_at start clean
     params_ = PassParams{};
     params_.ratio_bound2 = gpu_ratio_bound2(opt);
     params_.max_area = opt.max_area;
@@ -147,6 +148,7 @@ class CudaBackend final : public CudaBackendApi {
       if (n == 0) return true;
       ensure(GDMR_BUF_WINNERS, size_t(4) * n);
       GDMR_CUDA_CHECK(cudaMemset(buf_[GDMR_BUF_MIS_CLAIM].data(), 0, size_t(8) * nt_));
+      claims_dirty_ = true;  // the claims stay (the resident loop expects clean ones)
       clear_counters();
       const PassArgs a = args(n);
       run(Kernel::kMisClaim, a);
@@ -160,6 +162,38 @@ class CudaBackend final : public CudaBackendApi {
   }
   uint64_t flip() override { return step("flip", [&] { return flip_impl(); }); }
   void fetch(Mesh& out) override { step("fetch", [&] { fetch_impl(out); }); }
+  bool run_resident(uint32_t iterations, uint64_t room, double stop, ResidentBatch& out) override {
+    step("resident loop", [&] { resident_impl(iterations, room, stop, out); });
+    return true;
+  }
+
+  // The GPU-resident loop, as the Vulkan backend's: the launches of up to `iterations` whole iterations
+  // (resident_iteration_steps(), refine/gpu_host.h) are queued back to back on the stream, their counts on the
+  // device; then one copy of the state block comes back, and the host acts on a halt and launches again.
+  void resident_impl(uint32_t iterations, uint64_t room, double stop, ResidentBatch& out) {
+    iterations = std::min(iterations, kMaxResidentBatch);
+    std::vector<uint32_t> loop(GDMR_LOOP_WORDS(kMaxResidentBatch));
+    while (iterations > 0) {
+      const ResidentCapacity cap = reserve_resident(*this);
+      const std::vector<uint32_t> init = resident_loop_block(nt_, nv_, room, stop, cap);
+      buf_[GDMR_BUF_LOOP].upload(std::span<const uint32_t>(init));
+      if (claims_dirty_) {
+        GDMR_CUDA_CHECK(cudaMemset(buf_[GDMR_BUF_MIS_CLAIM].data(), 0, buf_[GDMR_BUF_MIS_CLAIM].size()));
+        GDMR_CUDA_CHECK(cudaMemset(buf_[GDMR_BUF_WIN_AT].data(), 0, buf_[GDMR_BUF_WIN_AT].size()));
+        claims_dirty_ = false;
+      }
+      const uint64_t cand_cap = buf_[GDMR_BUF_CANDS].size() / 56;
+      // Grids per slot, bounded by what the slot can hold this batch and by what the GPU runs at once.
+      const unsigned grid[GDMR_NUM_SLOTS] = {grid_for(cap.triangles, 128), grid_for(cap.triangles, 128),
+                                             grid_for(cand_cap, 128),     grid_for(gpu_scan_tiles(cap.triangles), 1),
+                                             grid_for(cap.winners, 128),  grid_for(cap.work, 128)};
+      for (uint32_t i = 0; i < iterations; ++i) launch_resident_iteration(grid);
+      buf_[GDMR_BUF_LOOP].download_bytes(loop.data(), 4 * size_t(GDMR_LOOP_WORDS(iterations)));
+      if (profiler_) profiler_->collect(profile_);
+      ++out.submits;
+      if (resident_outcome(*this, loop.data(), iterations, room, out)) return;
+    }
+  }
 
   void insert_impl(const CandidateSet& set, std::span<const uint32_t> winners) {
     if (winners.empty()) return;
@@ -225,6 +259,14 @@ class CudaBackend final : public CudaBackendApi {
   uint32_t num_triangles() const override { return nt_; }
   uint32_t num_vertices() const override { return nv_; }
 
+  // For the resident loop's host side shared with Vulkan (refine/gpu_host.h reserve_resident, resident_outcome).
+  uint64_t buffer_bytes(uint32_t b) const { return buf_[b].size(); }
+  void set_counts(uint32_t nt, uint32_t nv) {
+    nt_ = nt;
+    nv_ = nv;
+  }
+  void mark_claims_dirty() { claims_dirty_ = true; }
+
   std::vector<CudaPassProfile> profile() const override {
     std::vector<CudaPassProfile> out;
     for (const auto& [name, p] : profile_) out.push_back(p);
@@ -238,7 +280,6 @@ class CudaBackend final : public CudaBackendApi {
     return total;
   }
 
- private:
   PassArgs args(uint32_t n) const {
     PassArgs a;
     for (uint32_t b = 0; b < GDMR_NUM_BUFFERS; ++b) a.buf[b] = buf_[b].data();
@@ -282,14 +323,7 @@ class CudaBackend final : public CudaBackendApi {
   }
 
   void run(Kernel k, const PassArgs& a) {
-    if (a.p.n == 0) return;
-    const std::string kernel = cuda::kernel_name(k);
-    if (kernels_in_step_.find(kernel) == std::string::npos)
-      kernels_in_step_ += (kernels_in_step_.empty() ? "" : ", ") + kernel;
-    if (profiler_) profiler_->begin(cuda::kernel_name(k));
-    const cudaError_t err = cuda::launch(k, a);
-    if (err != cudaSuccess) throw CudaError(std::string("launching ") + cuda::kernel_name(k), err);
-    if (profiler_) profiler_->end();
+    if (a.p.n > 0) launch_counted(k, a, 0, true);
   }
   void clear_counters() { GDMR_CUDA_CHECK(cudaMemset(buf_[GDMR_BUF_COUNTERS].data(), 0, 4 * GDMR_NUM_COUNTERS)); }
   // Waits for the pass (cudaMemcpy on the legacy stream follows every launch before it); a kernel that faulted
@@ -328,6 +362,52 @@ class CudaBackend final : public CudaBackendApi {
 
   TriangleCensus census_of(const Counters& c) const { return census_from_counters(c, nt_); }
 
+ private:
+  // Blocks for `items` (of `per_block` each), capped at what the device keeps resident at once: the kernels'
+  // grid-stride loops cover the rest.
+  unsigned grid_for(uint64_t items, uint64_t per_block) const {
+    const uint64_t want = std::max<uint64_t>((items + per_block - 1) / per_block, 1);
+    return static_cast<unsigned>(std::min<uint64_t>(want, uint64_t(prop_.multiProcessorCount) * 16));
+  }
+
+  void launch_resident_iteration(const unsigned (&grid)[GDMR_NUM_SLOTS]) {
+    static const std::map<std::string, Kernel> kernels = {
+        {"classify_segments", Kernel::kClassifySegments}, {"census", Kernel::kCensus},
+        {"classify_triangles", Kernel::kClassifyTriangles}, {"mis_claim", Kernel::kMisClaim},
+        {"mis_check", Kernel::kMisCheck}, {"scan_reduce", Kernel::kScanReduce}, {"scan_emit", Kernel::kScanEmit},
+        {"insert", Kernel::kInsert}, {"insert_link", Kernel::kInsertLink}, {"flip_mark", Kernel::kFlipMark},
+        {"flip_apply", Kernel::kFlipApply}, {"flip_link", Kernel::kFlipLink}};
+    PassArgs a = args(0);
+    a.p.flags |= GDMR_PF_RESIDENT;
+    a.p.work_capacity = static_cast<uint32_t>(std::min(buf_[GDMR_BUF_WORK_IN].size(), buf_[GDMR_BUF_WORK_OUT].size()) / 4);
+    for (const ResidentStep& s : resident_iteration_steps()) {
+      if (s.new_epoch) a.p.epoch = ++epoch_;
+      PassArgs q = a;
+      switch (s.kind) {
+        case ResidentStep::Kind::kPlan:
+          q.p.n = s.plan;
+          launch_counted(Kernel::kLoopPlan, q, 1, false);
+          break;
+        case ResidentStep::Kind::kScanTiles: launch_counted(Kernel::kScanTiles, q, 1, true); break;
+        case ResidentStep::Kind::kPass:
+          q.p.base = s.slot;
+          if (s.round % 2 == 1) q.p.flags |= GDMR_PF_SWAP_WORK;
+          launch_counted(kernels.at(s.pass), q, grid[s.slot], true);
+          break;
+      }
+    }
+  }
+  // Launches a kernel (blocks == 0: one thread per args.p.n item), noting it for error messages and the profile.
+  void launch_counted(Kernel k, const PassArgs& a, unsigned blocks, bool profiled) {
+    const std::string kernel = cuda::kernel_name(k);
+    if (kernels_in_step_.find(kernel) == std::string::npos)
+      kernels_in_step_ += (kernels_in_step_.empty() ? "" : ", ") + kernel;
+    if (profiler_ && profiled) profiler_->begin(cuda::kernel_name(k));
+    const cudaError_t err = blocks ? cuda::launch_grid(k, a, blocks) : cuda::launch(k, a);
+    if (err != cudaSuccess) throw CudaError(std::string("launching ") + cuda::kernel_name(k), err);
+    if (profiler_ && profiled) profiler_->end();
+  }
+
   int device_ = 0;
   cudaDeviceProp prop_{};
   std::unique_ptr<CudaProfiler> profiler_;
@@ -335,6 +415,7 @@ class CudaBackend final : public CudaBackendApi {
   CudaBuffer buf_[GDMR_NUM_BUFFERS];
   PassParams params_;
   uint32_t nv_ = 0, nt_ = 0, ns_ = 0, epoch_ = 0, work_count_ = 0;
+  bool claims_dirty_ = false;  // mis_claim / win_at hold marks the resident loop must clear first
   std::string kernels_in_step_;  // kernels the running pass has launched, for error messages
 };
 

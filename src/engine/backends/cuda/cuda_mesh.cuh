@@ -36,7 +36,11 @@ struct DeviceMesh {
   u32* work_flag;
   const double* sizing;
   u64* mis_claim;
+  u32* win_at;
+  u32* scan;
+  u32* loop;
   PassParams pc;
+  u32 n;  // items in this launch: pc.n, or in the resident loop the count in dispatch slot pc.base (pass_n in GLSL)
 
   __device__ explicit DeviceMesh(const PassArgs& a)
       : points(static_cast<double2*>(a.buf[GDMR_BUF_POINTS])),
@@ -57,12 +61,17 @@ struct DeviceMesh {
         forward(static_cast<u32*>(a.buf[GDMR_BUF_FORWARD])),
         flip_claim(static_cast<u64*>(a.buf[GDMR_BUF_FLIP_CLAIM])),
         winners(static_cast<const u32*>(a.buf[GDMR_BUF_WINNERS])),
-        work_in(static_cast<const u32*>(a.buf[GDMR_BUF_WORK_IN])),
-        work_out(static_cast<u32*>(a.buf[GDMR_BUF_WORK_OUT])),
+        // The resident loop's odd flip rounds read the work lists crossed (GDMR_PF_SWAP_WORK), as the GLSL does.
+        work_in(static_cast<const u32*>(a.buf[(a.p.flags & GDMR_PF_SWAP_WORK) ? GDMR_BUF_WORK_OUT : GDMR_BUF_WORK_IN])),
+        work_out(static_cast<u32*>(a.buf[(a.p.flags & GDMR_PF_SWAP_WORK) ? GDMR_BUF_WORK_IN : GDMR_BUF_WORK_OUT])),
         work_flag(static_cast<u32*>(a.buf[GDMR_BUF_WORK_FLAG])),
         sizing(static_cast<const double*>(a.buf[GDMR_BUF_SIZING])),
         mis_claim(static_cast<u64*>(a.buf[GDMR_BUF_MIS_CLAIM])),
-        pc(a.p) {}
+        win_at(static_cast<u32*>(a.buf[GDMR_BUF_WIN_AT])),
+        scan(static_cast<u32*>(a.buf[GDMR_BUF_SCAN])),
+        loop(static_cast<u32*>(a.buf[GDMR_BUF_LOOP])),
+        pc(a.p),
+        n((a.p.flags & GDMR_PF_RESIDENT) ? loop[4u * a.p.base + 3u] : a.p.n) {}
 
   __device__ double2 P(u32 v) const { return points[v]; }
   __device__ u32 tv(u32 t, u32 i) const { return tri_v[3u * t + i]; }

@@ -59,6 +59,10 @@ enum class Kernel : int {
   kFlipLink,
   kMisClaim,
   kMisCheck,
+  kLoopPlan,    // the resident loop (cuda_loop.cuh): one thread, pc.n = the GDMR_PLAN_* step
+  kScanReduce,  // 256 threads per block, one block per scan tile
+  kScanTiles,   // one block
+  kScanEmit,
   kCount
 };
 const char* kernel_name(Kernel k);
@@ -66,6 +70,9 @@ const char* kernel_name(Kernel k);
 // Launches kernel `k` over args.p.n items (nothing when n == 0) on the legacy default stream, so launches and
 // cudaMemcpy calls run in issue order. Returns the launch's error (cudaGetLastError), not the kernel's outcome.
 cudaError_t launch(Kernel k, const PassArgs& args);
+// Launches kernel `k` with `blocks` blocks of its size whatever args.p.n says: the resident loop, where the count
+// lives on the device (GDMR_PF_RESIDENT) and the kernels' grid-stride loops cover it with a bounded grid.
+cudaError_t launch_grid(Kernel k, const PassArgs& args, unsigned blocks);
 
 // Asks the runtime for every kernel's attributes: fails (cudaErrorNoKernelImageForDevice, typically) when this
 // build holds no code the current device can run, before any pass is attempted.

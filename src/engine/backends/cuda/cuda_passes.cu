@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "backends/cuda/cuda_locate.cuh"
+#include "backends/cuda/cuda_loop.cuh"
 #include "backends/cuda/cuda_mesh.cuh"
 #include "backends/cuda/cuda_pass.h"
 #include "backends/cuda/cuda_predicates.cuh"
@@ -28,31 +29,31 @@ __device__ inline u32 warp_sum(u32 x) {
 // sums, so the total does not depend on the order threads add). Every thread of a warp reaches the reduction.
 __global__ void __launch_bounds__(kBlock) census_kernel(const __grid_constant__ PassArgs args) {
   const DeviceMesh m(args);
-  const u32 t = thread_id();
-  u32 qfixed = 0u, poor = 0u, exempt = 0u;
-  if (t < m.pc.n) {
-    const TriStatus s = triangle_status(m, t);
-    qfixed = static_cast<u32>(fmax(quality(s.sh), 0.0) * GDMR_QUALITY_SCALE);
-    if (s.status == kTriPoor) {
-      poor = 1u;
-      atomicMax(&m.counters[GDMR_CNT_WORST_RATIO], __float_as_uint(static_cast<float>(sqrt(s.re2))));
+  // Grid-stride over whole blocks, so every thread of a warp reaches each reduction.
+  for (u32 base = blockIdx.x * blockDim.x; base < m.n; base += gridDim.x * blockDim.x) {
+    const u32 t = base + threadIdx.x;
+    u32 qfixed = 0u, poor = 0u, exempt = 0u;
+    if (t < m.n) {
+      const TriStatus s = triangle_status(m, t);
+      qfixed = static_cast<u32>(fmax(quality(s.sh), 0.0) * GDMR_QUALITY_SCALE);
+      if (s.status == kTriPoor) {
+        poor = 1u;
+        atomicMax(&m.counters[GDMR_CNT_WORST_RATIO], __float_as_uint(static_cast<float>(sqrt(s.re2))));
+      }
+      if (s.status == kTriExempt) exempt = 1u;
     }
-    if (s.status == kTriExempt) exempt = 1u;
-  }
-  const u32 qsum = warp_sum(qfixed), npoor = warp_sum(poor), nexempt = warp_sum(exempt);
-  if ((threadIdx.x & 31u) == 0u) {
-    atomicAdd(&m.counters64[GDMR_CNT_QSUM_LO / 2u], static_cast<u64>(qsum));
-    if (npoor != 0u) atomicAdd(&m.counters[GDMR_CNT_POOR], npoor);
-    if (nexempt != 0u) atomicAdd(&m.counters[GDMR_CNT_EXEMPT], nexempt);
+    const u32 qsum = warp_sum(qfixed), npoor = warp_sum(poor), nexempt = warp_sum(exempt);
+    if ((threadIdx.x & 31u) == 0u) {
+      atomicAdd(&m.counters64[GDMR_CNT_QSUM_LO / 2u], static_cast<u64>(qsum));
+      if (npoor != 0u) atomicAdd(&m.counters[GDMR_CNT_POOR], npoor);
+      if (nexempt != 0u) atomicAdd(&m.counters[GDMR_CNT_EXEMPT], nexempt);
+    }
   }
 }
 
 // classify_segments.comp: every subsegment whose diametral circle strictly holds the apex of an adjacent triangle
 // becomes a split candidate; each subsegment is examined once, from its canonical side. One thread per triangle.
-__global__ void __launch_bounds__(kBlock) classify_segments_kernel(const __grid_constant__ PassArgs args) {
-  const DeviceMesh m(args);
-  const u32 t = thread_id();
-  if (t >= m.pc.n) return;
+__device__ void classify_segments_item(const DeviceMesh& m, const u32 t) {
   Cavity cav;
   for (u32 i = 0u; i < 3u; ++i) {
     const u32 e = GDMR_EDGE_REF(t, i);
@@ -68,10 +69,7 @@ __global__ void __launch_bounds__(kBlock) classify_segments_kernel(const __grid_
 // classify_triangles.comp: a candidate for every poor triangle, its circumcentre located by a walk, with its
 // cavity as footprint; or, when the circumcentre lies beyond or on a subsegment, or encroaches one, that
 // subsegment's split instead. One thread per triangle.
-__global__ void __launch_bounds__(kBlock) classify_triangles_kernel(const __grid_constant__ PassArgs args) {
-  const DeviceMesh m(args);
-  const u32 t = thread_id();
-  if (t >= m.pc.n) return;
+__device__ void classify_triangles_item(const DeviceMesh& m, const u32 t) {
   const TriStatus s = triangle_status(m, t);
   if (s.status != kTriPoor) return;
   if (below_resolution(m.P(m.tv(t, 0u)), m.P(m.tv(t, 1u)), m.P(m.tv(t, 2u)), s.sh)) return;
@@ -109,10 +107,7 @@ __global__ void __launch_bounds__(kBlock) classify_triangles_kernel(const __grid
 // insert.comp: inserts each winner (their footprints are disjoint). Winner w brings its new vertex id and first
 // new triangle from the host, allocated in the serial reference's order, so every backend builds the same arrays.
 // Outer edges are linked by insert_link_kernel. One thread per winner.
-__global__ void __launch_bounds__(kBlock) insert_kernel(const __grid_constant__ PassArgs args) {
-  const DeviceMesh m(args);
-  const u32 w = thread_id();
-  if (w >= m.pc.n) return;
+__device__ void insert_item(const DeviceMesh& m, const u32 w) {
   const DeviceCandidate c = m.cands[m.winners[4u * w]];
   const u32 p = m.winners[4u * w + 1u], nt = m.winners[4u * w + 2u];
   m.points[p] = make_double2(c.px, c.py);
@@ -175,10 +170,7 @@ __global__ void __launch_bounds__(kBlock) insert_kernel(const __grid_constant__ 
 
 // insert_link.comp: links the outer edges of every winner's new triangles and queues the edges that may have
 // become non-Delaunay for the flip passes. One thread per winner.
-__global__ void __launch_bounds__(kBlock) insert_link_kernel(const __grid_constant__ PassArgs args) {
-  const DeviceMesh m(args);
-  const u32 w = thread_id();
-  if (w >= m.pc.n) return;
+__device__ void insert_link_item(const DeviceMesh& m, const u32 w) {
   const DeviceCandidate& c = m.cands[m.winners[4u * w]];
   const u32 nt = m.winners[4u * w + 2u];
   if (c.loc == GDMR_LOC_IN_TRIANGLE) {
@@ -209,10 +201,7 @@ __global__ void __launch_bounds__(kBlock) insert_link_kernel(const __grid_consta
 // flip_mark.comp: every queued edge that fails the exact incircle test claims both its triangles with
 // (epoch << 32) | ~key through atomicMax: each triangle ends up held by the smallest-keyed flippable edge touching
 // it this round, so the winners never share a triangle (the paper's flip MIS) whatever the thread order.
-__global__ void __launch_bounds__(kBlock) flip_mark_kernel(const __grid_constant__ PassArgs args) {
-  const DeviceMesh m(args);
-  const u32 k = thread_id();
-  if (k >= m.pc.n) return;
+__device__ void flip_mark_item(const DeviceMesh& m, const u32 k) {
   const u32 e = m.work_in[k];
   u32 flag = GDMR_NONE;
   const u32 tw = m.e_twin(e);
@@ -234,10 +223,7 @@ __global__ void __launch_bounds__(kBlock) flip_mark_kernel(const __grid_constant
 // neighbour slots may hold anything, even GDMR_NONE), so the twin is read only after both tests. The copy test
 // stamps edge_claim, not tri_mark: a triangle stamped in tri_mark must really be rewritten (the link pass trusts
 // its forward entries).
-__global__ void __launch_bounds__(kBlock) flip_apply_kernel(const __grid_constant__ PassArgs args) {
-  const DeviceMesh m(args);
-  const u32 k = thread_id();
-  if (k >= m.pc.n) return;
+__device__ void flip_apply_item(const DeviceMesh& m, const u32 k) {
   const u32 key = m.work_flag[k];
   if (key == GDMR_NONE) return;
   const u32 t = DeviceMesh::e_tri(key);
@@ -273,10 +259,7 @@ __global__ void __launch_bounds__(kBlock) flip_apply_kernel(const __grid_constan
 }
 
 // flip_link.comp: links the four outer edges of every flipped pair and queues them for the next round.
-__global__ void __launch_bounds__(kBlock) flip_link_kernel(const __grid_constant__ PassArgs args) {
-  const DeviceMesh m(args);
-  const u32 k = thread_id();
-  if (k >= m.pc.n) return;
+__device__ void flip_link_item(const DeviceMesh& m, const u32 k) {
   const u32 t = m.work_flag[k];
   if (t == GDMR_NONE) return;
   const u32 u = DeviceMesh::e_tri(m.tri_n[3u * t + 2u]);
@@ -297,42 +280,83 @@ __device__ inline u64 claim_key(const DeviceCandidate& c) {
   return (split << 63) | (hi << 32) | static_cast<u64>(~c.source);
 }
 
-__global__ void __launch_bounds__(kBlock) mis_claim_kernel(const __grid_constant__ PassArgs args) {
-  const u32 i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= args.p.n) return;
-  DeviceMesh m(args);
+__device__ void mis_claim_item(const DeviceMesh& m, const u32 i) {
   const DeviceCandidate c = m.cands[i];
   const u64 key = claim_key(c);
   for (u32 k = 0; k < c.fp_count; ++k) atomicMax(&m.mis_claim[m.footprint[c.fp_begin + k]], key);
 }
 
-__global__ void __launch_bounds__(kBlock) mis_check_kernel(const __grid_constant__ PassArgs args) {
-  const u32 i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= args.p.n) return;
-  DeviceMesh m(args);
+// Driven by the host, a winner is appended to the winners list; in the resident loop it marks its footprint's
+// first triangle for the scan passes instead (mis_check.comp).
+__device__ void mis_check_item(const DeviceMesh& m, const u32 i) {
   const DeviceCandidate c = m.cands[i];
+  if (c.fp_count == 0u) return;
   const u64 key = claim_key(c);
   for (u32 k = 0; k < c.fp_count; ++k)
     if (m.mis_claim[m.footprint[c.fp_begin + k]] != key) return;
   const u32 w = atomicAdd(&m.counters[GDMR_CNT_MIS_WINNERS], 1u);
-  const_cast<u32*>(m.winners)[w] = i;
+  if (m.pc.flags & GDMR_PF_RESIDENT) m.win_at[m.footprint[c.fp_begin]] = i + 1u;
+  else const_cast<u32*>(m.winners)[w] = i;
+}
+
+// One thread per item over a grid-stride loop: launched by the host with ceil(n / 128) blocks, each thread takes
+// one item as the GLSL invocation does; in the resident loop (n on the device) a bounded grid covers any n.
+template <void (*Item)(const DeviceMesh&, u32)>
+__global__ void __launch_bounds__(kBlock) per_item(const __grid_constant__ PassArgs args) {
+  const DeviceMesh m(args);
+  for (u32 t = thread_id(); t < m.n; t += gridDim.x * blockDim.x) Item(m, t);
+}
+
+// The resident loop's control and slot allocation (cuda_loop.cuh).
+__global__ void loop_plan_kernel(const __grid_constant__ PassArgs args) {
+  const DeviceMesh m(args);
+  loop_plan(m, args.p.n);
+}
+__global__ void __launch_bounds__(kScanGroup) scan_reduce_kernel(const __grid_constant__ PassArgs args) {
+  const DeviceMesh m(args);
+  const u32 tiles = (m.n + GDMR_SCAN_TILE - 1u) / GDMR_SCAN_TILE;
+  for (u32 tile = blockIdx.x; tile < tiles; tile += gridDim.x) scan_reduce_tile(m, tile);
+}
+__global__ void __launch_bounds__(kScanGroup) scan_tiles_kernel(const __grid_constant__ PassArgs args) {
+  const DeviceMesh m(args);
+  scan_tiles(m);
+}
+__global__ void __launch_bounds__(kScanGroup) scan_emit_kernel(const __grid_constant__ PassArgs args) {
+  const DeviceMesh m(args);
+  const u32 tiles = (m.n + GDMR_SCAN_TILE - 1u) / GDMR_SCAN_TILE;
+  for (u32 tile = blockIdx.x; tile < tiles; tile += gridDim.x) scan_emit_tile(m, tile);
 }
 
 KernelFn kernel_fn(Kernel k) {
   switch (k) {
     case Kernel::kCensus: return census_kernel;
-    case Kernel::kClassifySegments: return classify_segments_kernel;
-    case Kernel::kClassifyTriangles: return classify_triangles_kernel;
-    case Kernel::kInsert: return insert_kernel;
-    case Kernel::kInsertLink: return insert_link_kernel;
-    case Kernel::kFlipMark: return flip_mark_kernel;
-    case Kernel::kFlipApply: return flip_apply_kernel;
-    case Kernel::kFlipLink: return flip_link_kernel;
-    case Kernel::kMisClaim: return mis_claim_kernel;
-    case Kernel::kMisCheck: return mis_check_kernel;
+    case Kernel::kClassifySegments: return per_item<classify_segments_item>;
+    case Kernel::kClassifyTriangles: return per_item<classify_triangles_item>;
+    case Kernel::kInsert: return per_item<insert_item>;
+    case Kernel::kInsertLink: return per_item<insert_link_item>;
+    case Kernel::kFlipMark: return per_item<flip_mark_item>;
+    case Kernel::kFlipApply: return per_item<flip_apply_item>;
+    case Kernel::kFlipLink: return per_item<flip_link_item>;
+    case Kernel::kMisClaim: return per_item<mis_claim_item>;
+    case Kernel::kMisCheck: return per_item<mis_check_item>;
+    case Kernel::kLoopPlan: return loop_plan_kernel;
+    case Kernel::kScanReduce: return scan_reduce_kernel;
+    case Kernel::kScanTiles: return scan_tiles_kernel;
+    case Kernel::kScanEmit: return scan_emit_kernel;
     case Kernel::kCount: break;
   }
   return nullptr;
+}
+
+// Threads per block of each kernel (the GLSL local sizes).
+unsigned block_of(Kernel k) {
+  switch (k) {
+    case Kernel::kLoopPlan: return 1;
+    case Kernel::kScanReduce:
+    case Kernel::kScanTiles:
+    case Kernel::kScanEmit: return kScanGroup;
+    default: return kBlock;
+  }
 }
 
 }  // namespace
@@ -340,17 +364,24 @@ KernelFn kernel_fn(Kernel k) {
 const char* kernel_name(Kernel k) {
   static const char* const names[] = {"census",      "classify_segments", "classify_triangles", "insert",
                                       "insert_link", "flip_mark",         "flip_apply",         "flip_link",
-                                      "mis_claim",   "mis_check"};
+                                      "mis_claim",   "mis_check",         "loop_plan",          "scan_reduce",
+                                      "scan_tiles",  "scan_emit"};
+  static_assert(sizeof(names) / sizeof(names[0]) == static_cast<size_t>(Kernel::kCount));
   const int i = static_cast<int>(k);
   return i >= 0 && i < static_cast<int>(Kernel::kCount) ? names[i] : "?";
 }
 
 cudaError_t launch(Kernel k, const PassArgs& args) {
   if (args.p.n == 0) return cudaSuccess;
+  const unsigned block = block_of(k);
+  return launch_grid(k, args, (args.p.n + block - 1) / block);
+}
+
+cudaError_t launch_grid(Kernel k, const PassArgs& args, unsigned blocks) {
   const KernelFn fn = kernel_fn(k);
   if (!fn) return cudaErrorInvalidValue;
-  const unsigned blocks = (args.p.n + kBlock - 1) / kBlock;
-  fn<<<blocks, kBlock>>>(args);
+  if (blocks == 0) return cudaSuccess;
+  fn<<<blocks, block_of(k)>>>(args);
   return cudaGetLastError();
 }
 
