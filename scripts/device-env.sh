@@ -1,5 +1,5 @@
-# Sourced by the scripts that run on a GPU machine (device-run.sh, device-paper-run.sh), from the repository root:
-# unpacks the carried Vulkan loader (.gl/) where the machine has none, puts the bundle's libraries (.devbin/lib) on
+# Sourced by the scripts that run on a GPU machine (device-run.sh, device-scale-run.sh, device-paper-run.sh), from the
+# repository root: unpacks the carried Vulkan loader (.gl/) where the machine has none, puts the bundle's libraries (.devbin/lib) on
 # the library path, points Vulkan at the NVIDIA driver when the loader does not find it, and records the GPU in
 # "$out/gpu.txt". Expects $out to be set and .devbin/ from scripts/make-device-bundle.sh.
 mkdir -p "$out"

@@ -1,8 +1,14 @@
 #!/usr/bin/env bash
-# One call on a GPU machine: the GPU test suites, then the issue's benchmark (Lake Superior -q30 at about 1.6M,
-# 4M and 16M triangles: serial, Vulkan, CUDA and CGAL side by side, end to end, with the per-pass profile).
-# Results go to $OUT (or out/device). Expects .devbin/ from scripts/make-device-bundle.sh and, where the machine
-# has no Vulkan loader, the loader packages in .gl/.
+# One call on a GPU machine (about 7-8 minutes on an H100 host, every step under `timeout`): the GPU test suites, then
+# the issue's comparison on Lake Superior -q30 at 1.6M, 3.9M and 15.7M triangles: Vulkan, CUDA and the serial
+# reference, each with the host MIS, the device MIS in the GPU-resident loop and the device MIS driven pass by pass
+# by the host, plus CGAL up to 5M triangles; end to end, with triangles per second, device bytes per triangle, the
+# checker's time and the per-pass profile. The scale series (1M-110M triangles, both domains) is
+# scripts/device-scale-run.sh, a second call.
+# Results go to $OUT (or out/device): gpu_tests.log, backends.csv, backends.md, gpu.txt (and mis_sizes.csv with
+# GDMR_MIS_SIZES=1). Expects .devbin/ from scripts/make-device-bundle.sh and, where the machine has no Vulkan
+# loader, the loader packages in .gl/. Knobs: GDMR_TEST_SECONDS, GDMR_BENCH_SECONDS (step limits), GDMR_BATCH
+# (iterations per submit of the resident loop), GDMR_CGAL_MAX.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out="${OUT:-out/device}"
@@ -12,16 +18,18 @@ out="${OUT:-out/device}"
 baked=$(cat .devbin/source_dir 2>/dev/null || echo /work/main)
 if [ ! -e "$baked/assets" ]; then mkdir -p "$(dirname "$baked")" && ln -sfn "$PWD" "$baked"; fi
 timeout "${GDMR_TEST_SECONDS:-200}" ./.devbin/gdmr_tests --gtest_filter='*vulkan*:*Vk*:*cuda*:*Cuda*' > "$out/gpu_tests.log" 2>&1
+echo "gdmr_tests exit $?"
 grep -E "FAILED|PASSED|SKIPPED" "$out/gpu_tests.log" | tail -20
-timeout "${GDMR_BENCH_SECONDS:-360}" ./.devbin/bench_backends assets/lake_superior.poly 30 0.08 0.032 0.008 \
-  --backends vulkan,cuda,cpu --cgal-max-triangles ${GDMR_CGAL_MAX:-5000000} --csv "$out/backends.csv" | tee "$out/backends.md"
-# The device-side MIS (--mis device) on the GPU backends, and its set sizes next to the host greedy MIS's.
-timeout "${GDMR_DMIS_SECONDS:-150}" ./.devbin/bench_backends assets/lake_superior.poly 30 0.08 0.032 0.008 \
-  --backends vulkan,cuda --mis device --cgal-max-triangles 0 --csv "$out/backends.csv" | tee "$out/backends_device_mis.md"
-timeout 120 ./.devbin/bench_backends assets/lake_superior.poly 30 0.08 0.032 --backends none --cgal-max-triangles 0 \
-  --csv /dev/null --mis-sizes "$out/mis_sizes.csv" | tee -a "$out/backends_device_mis.md"
-# The paper's tables with GPU columns (bench_paper_table, docs/PAPER.md), when the bundle has it.
-if [ -x ./.devbin/bench_paper_table ]; then
-  timeout "${GDMR_PAPER_SECONDS:-150}" ./.devbin/bench_paper_table --backends vulkan,cuda,cpu --mis host,device --min-seconds 0.25 --csv "$out/paper_table.csv" \
-    --png-dir "$out/paper_meshes" | tee "$out/paper_table.md"
+# host: the paper's greedy MIS on the host; device: claim passes in the GPU-resident loop (rows */device-mis);
+# device-passes: the same claim rule, the host driving each pass (rows */device-passes). --check-distinct: one exact
+# check per mesh (the device-mis and device-passes meshes, and the serial ones, are bit-identical to the first of their
+# rule; the rows say so). The serial reference runs both rules (its device-rule run is the same mesh as the GPU's).
+timeout "${GDMR_BENCH_SECONDS:-330}" ./.devbin/bench_backends assets/lake_superior.poly 30 0.08 0.032 0.008 \
+  --backends vulkan,cuda,cpu --mis host,device,device-passes --batch "${GDMR_BATCH:-8}" --check-distinct \
+  --cgal-max-triangles "${GDMR_CGAL_MAX:-5000000}" --csv "$out/backends.csv" | tee "$out/backends.md"
+echo "bench_backends exit ${PIPESTATUS[0]}"
+# Optional: the device-side MIS's set sizes next to the host greedy MIS's on the same candidates (untimed serial runs).
+if [ "${GDMR_MIS_SIZES:-0}" = 1 ]; then
+  timeout 120 ./.devbin/bench_backends assets/lake_superior.poly 30 0.08 0.032 --backends none --cgal-max-triangles 0 \
+    --csv /dev/null --mis-sizes "$out/mis_sizes.csv" | tee "$out/mis_sizes.md"
 fi
