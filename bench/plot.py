@@ -12,7 +12,13 @@ Figures:
                          paper_fig1_q30.png the same at -q30
     backends_<card>_run<k>.png  end-to-end seconds against triangles per backend, and where the GPU runs' time
                          goes, one figure per bench/results/backends_<card>_run<k>.csv (device runs of bench_backends)
+    scale_<card>_run<k>.png  the scale series (scripts/device-scale-run.sh): end-to-end seconds against triangles
+                         (log-log), triangles per second and device bytes per triangle against triangles, one line per
+                         backend/MIS mode and domain, from bench/results/scale_<card>_run<k>.csv
     mesh_<domain>_<stop>.png  the refined meshes (shells on), recompressed from bench's uncompressed PNGs
+
+One scale CSV straight from a device run, nothing else redrawn:
+    /usr/bin/python3 bench/plot.py --scale out/device/scale.csv --out /tmp/plots   # -> /tmp/plots/scale.png
 """
 import argparse
 import csv
@@ -198,6 +204,30 @@ def plot_paper_table(rows, out):
     plt.close(fig)
 
 
+# bench_backends' row names: backend, then the MIS mode ("" host, "/device-mis" the resident loop, "/device-passes").
+BACKEND_STYLES = (("cpu", "o-"), ("cgal", "s--"), ("vulkan", "^-"), ("cuda", "v-"),
+                  ("cpu/device-mis", "o:"), ("vulkan/device-mis", "^:"), ("cuda/device-mis", "v:"),
+                  ("cpu/device-passes", "o-."), ("vulkan/device-passes", "^-."), ("cuda/device-passes", "v-."))
+BACKEND_COLOURS = {"cpu": "#636363", "cgal": "#e6550d", "vulkan": "#3182bd", "cuda": "#31a354"}
+# The scale figure: one colour per backend and mode (darker: the resident loop, lighter: device MIS pass by pass).
+MODE_COLOURS = {"vulkan": "#3182bd", "vulkan/device-mis": "#08519c", "vulkan/device-passes": "#6baed6",
+                "cuda": "#31a354", "cuda/device-mis": "#006d2c", "cuda/device-passes": "#74c476",
+                "cpu": "#636363", "cpu/device-mis": "#252525", "cpu/device-passes": "#969696"}
+
+
+def short_backend(name):
+    """Bar labels: 'vulkan/device-mis' on two lines, 'vulkan' over 'dev-MIS'."""
+    return name.replace("/device-mis", "\ndev-MIS").replace("/device-passes", "\ndev-passes")
+
+
+def gpu_card(rows, fallback):
+    """The device name of the first GPU row (the serial and CGAL rows say '1 CPU core')."""
+    for r in rows:
+        if r["backend"].split("/")[0] in ("vulkan", "cuda"):
+            return r["device"]
+    return fallback
+
+
 def plot_backends(results, out):
     """One figure per device run: time against size per backend (log-log), and the phases of each GPU run."""
     for name in sorted(os.listdir(results)):
@@ -206,13 +236,13 @@ def plot_backends(results, out):
         rows = [r for r in read_csv(os.path.join(results, name)) if r["backend"] != "cgal" or r["triangles"] != "0"]
         if not rows:
             continue
-        card = rows[0]["device"] if rows[0]["backend"] != "cpu" else name
+        card = gpu_card(rows, name)
         fig, (ax, bx) = plt.subplots(1, 2, figsize=(15, 5), gridspec_kw={"width_ratios": [1, 1.6]})
-        for backend, style in (("cpu", "o-"), ("cgal", "s--"), ("vulkan", "^-"), ("cuda", "v-"),
-                               ("vulkan/device-mis", "^:"), ("cuda/device-mis", "v:")):
+        for backend, style in BACKEND_STYLES:
             pts = sorted((int(r["triangles"]), float(r["seconds"])) for r in rows if r["backend"] == backend)
             if pts:
-                ax.plot([p[0] / 1e6 for p in pts], [p[1] for p in pts], style, label=backend)
+                ax.plot([p[0] / 1e6 for p in pts], [p[1] for p in pts], style, label=backend,
+                        color=BACKEND_COLOURS[backend.split("/")[0]])
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("triangles (millions)")
@@ -221,20 +251,92 @@ def plot_backends(results, out):
         ax.grid(True, which="both", alpha=0.3)
         ax.legend()
         gpu = [r for r in rows if r["backend"].split("/")[0] in ("vulkan", "cuda")]
-        labels = ["%s\n%.1fM" % (r["backend"].replace("/device-mis", "\ndev-MIS"), int(r["triangles"]) / 1e6) for r in gpu]
+        labels = ["%s\n%.1fM" % (short_backend(r["backend"]), int(r["triangles"]) / 1e6) for r in gpu]
         bottom = [0.0] * len(gpu)
         for phase in ("classify", "select", "insert", "flip"):
             vals = [float(r[phase]) for r in gpu]
             bx.bar(labels, vals, bottom=bottom, label=phase + (" (MIS)" if phase == "select" else ""))
             bottom = [b + v for b, v in zip(bottom, vals)]
+        # The resident loop does not time its phases apart (they run in one submit): its rows are all "rest".
+        resident = any(b == 0 and float(r["seconds"]) > 0 for r, b in zip(gpu, bottom))
         rest = [float(r["seconds"]) - b for r, b in zip(gpu, bottom)]
-        bx.bar(labels, rest, bottom=bottom, label="read, triangulate, upload, fetch", color="lightgrey")
+        bx.bar(labels, rest, bottom=bottom, color="lightgrey",
+               label="read, triangulate, upload, fetch" + (" (resident loop: all of refinement too)" if resident else ""))
+        bx.tick_params(axis="x", labelsize=6)
         bx.set_ylabel("seconds")
         bx.set_title("where the GPU runs' time goes")
         bx.legend(fontsize=8)
         fig.tight_layout()
         fig.savefig(os.path.join(out, name[: -len(".csv")] + ".png"), dpi=110)
         plt.close(fig)
+
+
+DOMAIN_NAMES = {"lake_superior": "Lake Superior", "square_holes": "square with 50 holes"}
+DOMAIN_MARKERS = ["o", "s", "D", "^"]
+
+
+def domain_of(row):
+    base = os.path.basename(row["input"])
+    base = base[: -len(".poly")] if base.endswith(".poly") else base
+    return DOMAIN_NAMES.get(base, base)
+
+
+def plot_scale(path, png):
+    """Time, triangles/s and device bytes per triangle against mesh size, one line per backend/mode and domain."""
+    rows = [r for r in read_csv(path) if r["backend"] != "cgal" and int(r["triangles"] or 0) > 0]
+    if not rows:
+        return
+    domains = []
+    for r in rows:
+        if domain_of(r) not in domains:
+            domains.append(domain_of(r))
+    series = {}  # (backend, domain) -> [(triangles, seconds, tri/s, bytes/tri, check failed)]
+    for r in rows:
+        tri, sec = int(r["triangles"]), float(r["seconds"])
+        tps = float(r["tri_per_s"]) if r.get("tri_per_s") else tri / sec
+        bpt = float(r["device_bytes_per_triangle"]) if r.get("device_bytes_per_triangle") else 0.0
+        series.setdefault((r["backend"], domain_of(r)), []).append((tri, sec, tps, bpt, "FAILED" in r["status"]))
+    fig, (ax, bx, cx) = plt.subplots(1, 3, figsize=(18, 5.4))
+    for (backend, domain), pts in sorted(series.items()):
+        pts.sort()
+        colour = MODE_COLOURS.get(backend, "black")
+        k = domains.index(domain)
+        line = ("-", "--", "-.", ":")[k % 4]  # line and marker: the domain
+        marker = DOMAIN_MARKERS[k % len(DOMAIN_MARKERS)]
+        kw = dict(color=colour, linestyle=line, marker=marker, ms=5, label="%s, %s" % (backend, domain))
+        x = [p[0] for p in pts]
+        ax.plot(x, [p[1] for p in pts], **kw)
+        bx.plot(x, [p[2] / 1e6 for p in pts], **kw)
+        if any(p[3] > 0 for p in pts):
+            cx.plot([p[0] for p in pts if p[3] > 0], [p[3] for p in pts if p[3] > 0], **kw)
+        bad = [p for p in pts if p[4]]
+        if bad:
+            ax.plot([p[0] for p in bad], [p[1] for p in bad], "x", color="red", ms=12, mew=2)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_ylabel("end to end (s): read, triangulate, refine, mesh in host memory")
+    ax.set_title("Time against size (red x: checker failed)")
+    bx.set_xscale("log")
+    bx.set_ylabel("million triangles per second, end to end")
+    bx.set_title("Throughput")
+    cx.set_xscale("log")
+    cx.set_ylabel("device bytes per triangle (held at the end of the run)")
+    cx.set_title("Device memory")
+    for a in (ax, bx, cx):
+        a.set_xlabel("triangles")
+        a.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.suptitle("-q%s scale series, %s (%s)" % (rows[0]["angle"], gpu_card(rows, "serial only"), rows[0]["machine"]),
+                 fontsize=10)
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+
+
+def plot_scales(results, out):
+    for name in sorted(os.listdir(results)):
+        if name.startswith("scale") and name.endswith(".csv"):
+            plot_scale(os.path.join(results, name), os.path.join(out, name[: -len(".csv")] + ".png"))
 
 
 def recompress_meshes(meshes_dir, out):
@@ -255,8 +357,16 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--results", default=os.path.join(here, "results"))
     ap.add_argument("--out", default=os.path.join(here, "..", "docs", "img"))
+    ap.add_argument("--scale", action="append", default=[],
+                    help="only draw this scale CSV (bench_backends rows) into OUT/<its name>.png; repeatable")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
+    if a.scale:
+        for path in a.scale:
+            png = os.path.join(a.out, os.path.splitext(os.path.basename(path))[0] + ".png")
+            plot_scale(path, png)
+            print("wrote", os.path.abspath(png))
+        return
     plot_vs_cgal(read_csv(os.path.join(a.results, "vs_cgal.csv")), a.out)
     plot_iterations(read_csv(os.path.join(a.results, "iterations.csv")), a.out)
     paper_rows = read_csv(os.path.join(a.results, "paper_table.csv"))
@@ -264,6 +374,7 @@ def main():
     for stop in ("paper", "q30"):
         compose_fig1(paper_rows, os.path.join(a.results, "meshes"), a.out, stop)
     plot_backends(a.results, a.out)
+    plot_scales(a.results, a.out)
     recompress_meshes(os.path.join(a.results, "meshes"), a.out)
     print("plots written to", os.path.abspath(a.out))
 
