@@ -308,7 +308,10 @@ int run_job(const CliOptions& o, std::ostream& out, std::ostream& err) {
         say(out, true, "phases",
             "classify " + format_seconds(report.seconds_classify) + ", select " +
                 format_seconds(report.seconds_select) + ", insert " + format_seconds(report.seconds_insert) +
-                ", flip " + format_seconds(report.seconds_flip));
+                ", flip " + format_seconds(report.seconds_flip) +
+                (report.resident_submits ? ", resident loop " + format_seconds(report.seconds_resident) + " in " +
+                                               std::to_string(report.resident_submits) + " submits"
+                                         : ""));
         say(out, true, "census",
             "before: " + std::to_string(report.initial.poor) + " poor, mean quality " +
                 fmt("%.4f", report.initial.mean_quality) + "; after: " + std::to_string(report.final.poor) +

@@ -170,11 +170,12 @@ void write_stats_json(const std::string& path, const Mesh& m, const RefineReport
   j.begin("seconds");
   j.real("read", seconds_read).real("triangulate", seconds_triangulate);
   j.real("classify", r.seconds_classify).real("select", r.seconds_select);
-  j.real("insert", r.seconds_insert).real("flip", r.seconds_flip);
+  j.real("insert", r.seconds_insert).real("flip", r.seconds_flip).real("resident", r.seconds_resident);
   j.real("refine", r.seconds_total).real("write", seconds_write);
   j.end();
 
   j.integer("iterations", r.iterations);
+  j.integer("resident_submits", r.resident_submits);
   j.begin("per_iteration", '[');
   for (const IterationStats& it : r.per_iteration) {
     j.begin();
@@ -183,6 +184,7 @@ void write_stats_json(const std::string& path, const Mesh& m, const RefineReport
     j.integer("triangles", it.triangles).integer("poor", it.poor).real("worst_ratio", it.worst_ratio);
     j.real("seconds_classify", it.seconds_classify).real("seconds_select", it.seconds_select);
     j.real("seconds_insert", it.seconds_insert).real("seconds_flip", it.seconds_flip);
+    j.boolean("resident", it.resident).real("seconds_resident", it.seconds_resident);
     j.end();
   }
   j.end(']');

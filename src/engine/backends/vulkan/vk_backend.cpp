@@ -161,6 +161,10 @@ class VulkanBackend final : public VulkanBackendApi {
     std::vector<uint32_t> loop(GDMR_LOOP_WORDS(kMaxResidentBatch));
     while (iterations > 0) {
       const ResidentCapacity cap = reserve_resident(*this);
+      // The device sizes the dispatches, so the host checks up front that the largest it may ask for is allowed
+      // (maxComputeWorkGroupCount; throws naming the pass when not).
+      classify_segments_->groups_for(cap.triangles);
+      flip_mark_->groups_for(cap.work);
       const std::vector<uint32_t> init = resident_loop_block(nt_, nv_, room, stop, cap);
       const VkDeviceSize loop_bytes = 4 * VkDeviceSize(GDMR_LOOP_WORDS(iterations));
       StagingBuffer& st = ctx_->staging();
