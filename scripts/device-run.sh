@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# One call on a GPU machine (an estimated 7-8 minutes on an H100 host, every step under `timeout`): the GPU test suites, then
-# the comparison on Lake Superior -q30 at 1.6M, 3.9M and 15.7M triangles: Vulkan, CUDA and the serial
-# reference, each with the host MIS, the device MIS in the GPU-resident loop and the device MIS driven pass by pass
-# by the host, plus CGAL up to 5M triangles; end to end, with triangles per second, device bytes per triangle, the
+# One call on a GPU machine (an estimated 7-8 minutes on an H100 host, every step under `timeout`): the GPU test
+# suites, then the comparison on Lake Superior -q30 at 1.6M, 3.9M and 15.7M triangles: Vulkan, CUDA and the
+# serial reference, each with the host MIS, the device MIS in the GPU-resident loop and the device MIS driven pass by
+# pass by the host, plus CGAL up to 5M triangles; end to end, with triangles per second, device bytes per triangle, the
 # checker's time and the per-pass profile. The scale series (1M-110M triangles, both domains) is
 # scripts/device-scale-run.sh, a second call.
 # Results go to $OUT (or out/device): gpu_tests.log, backends.csv, backends.md, gpu.txt (and mis_sizes.csv with
