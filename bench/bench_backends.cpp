@@ -66,7 +66,8 @@ const char* mis_suffix(Mis m) { return m == Mis::kHost ? "" : m == Mis::kDevice 
 struct Row {
   std::string backend, device, status, mis = "host";
   double area = 0, seconds = 0, setup = 0, min_angle = 0, check_seconds = 0;
-  double classify = 0, select = 0, insert = 0, flip = 0;
+  double classify = 0, select = 0, insert = 0, flip = 0, resident = 0;  // resident: the resident loop's wall time
+  uint64_t submits = 0;  // the resident loop's submits (host round trips)
   uint64_t triangles = 0, iterations = 0, device_bytes = 0, peak_rss = 0;
   uint32_t batch = 0;  // resident_batch of a device-mis row, else 0
   std::string profile;
@@ -179,6 +180,8 @@ Row run_gdmr(const std::string& name, const std::string& input, double angle, do
     row.select = rep.seconds_select;
     row.insert = rep.seconds_insert;
     row.flip = rep.seconds_flip;
+    row.resident = rep.seconds_resident;
+    row.submits = rep.resident_submits;
     row.status = to_string(rep.stop);
     row.profile = profile_of(*backend);
 #ifdef GDMR_HAVE_VULKAN
@@ -284,13 +287,15 @@ void append_row(const std::string& csv, const std::string& input, double angle, 
   static const std::string machine = machine_name();
   const std::string header =
       "machine,input,angle,area,backend,device,triangles,iterations,seconds,classify,select,insert,flip,min_angle,status,"
-      "mis,batch,setup,tri_per_s,device_bytes,device_bytes_per_triangle,check_seconds,peak_rss_bytes";
+      "mis,batch,setup,tri_per_s,device_bytes,device_bytes_per_triangle,check_seconds,peak_rss_bytes,resident,"
+      "resident_submits";
   std::ostringstream line;
   line << csv_field(machine) << ',' << csv_field(input) << ',' << angle << ',' << r.area << ',' << r.backend << ','
        << csv_field(r.device) << ',' << r.triangles << ',' << r.iterations << ',' << r.seconds << ',' << r.classify << ','
        << r.select << ',' << r.insert << ',' << r.flip << ',' << r.min_angle << ',' << csv_field(r.status) << ','
        << r.mis << ',' << r.batch << ',' << r.setup << ',' << sci(r.tri_per_s()) << ',' << r.device_bytes << ','
-       << num(r.bytes_per_triangle(), 2) << ',' << r.check_seconds << ',' << r.peak_rss;
+       << num(r.bytes_per_triangle(), 2) << ',' << r.check_seconds << ',' << r.peak_rss << ',' << r.resident << ','
+       << r.submits;
   append_csv(csv, header, line.str());
   std::fprintf(stderr, "[bench_backends] %s -a%g: %llu triangles, %.3f s end to end, check %.2f s, %s\n",
                r.backend.c_str(), r.area, (unsigned long long)r.triangles, r.seconds, r.check_seconds, r.status.c_str());
@@ -432,10 +437,11 @@ int main(int argc, char** argv) {
   std::printf("\nPhases (driver wall time, s) and GPU profile:\n");
   for (const Row& r : all) {
     if (r.backend == "cgal") continue;
-    std::printf("- %s -a%g: classify %.3f, select %.3f, insert %.3f, flip %.3f; setup %.2f s; device memory %.1f MiB "
-                "(%.1f B/triangle); check %.2f s; host peak RSS %.0f MiB; %s\n",
-                r.backend.c_str(), r.area, r.classify, r.select, r.insert, r.flip, r.setup, r.device_bytes / 1048576.0,
-                r.bytes_per_triangle(), r.check_seconds, r.peak_rss / 1048576.0, r.profile.c_str());
+    std::printf("- %s -a%g: classify %.3f, select %.3f, insert %.3f, flip %.3f, resident loop %.3f (%llu submits); "
+                "setup %.2f s; device memory %.1f MiB (%.1f B/triangle); check %.2f s; host peak RSS %.0f MiB; %s\n",
+                r.backend.c_str(), r.area, r.classify, r.select, r.insert, r.flip, r.resident,
+                (unsigned long long)r.submits, r.setup, r.device_bytes / 1048576.0, r.bytes_per_triangle(),
+                r.check_seconds, r.peak_rss / 1048576.0, r.profile.c_str());
   }
   return 0;
 }

@@ -253,15 +253,15 @@ def plot_backends(results, out):
         gpu = [r for r in rows if r["backend"].split("/")[0] in ("vulkan", "cuda")]
         labels = ["%s\n%.1fM" % (short_backend(r["backend"]), int(r["triangles"]) / 1e6) for r in gpu]
         bottom = [0.0] * len(gpu)
-        for phase in ("classify", "select", "insert", "flip"):
-            vals = [float(r[phase]) for r in gpu]
-            bx.bar(labels, vals, bottom=bottom, label=phase + (" (MIS)" if phase == "select" else ""))
+        # The resident loop's iterations are timed as one (its phases run in one submit): column "resident", newer files.
+        phases = ("classify", "select", "insert", "flip") + (("resident",) if gpu and "resident" in gpu[0] else ())
+        for phase in phases:
+            vals = [float(r[phase] or 0) for r in gpu]
+            bx.bar(labels, vals, bottom=bottom,
+                   label={"select": "select (MIS)", "resident": "resident loop (whole iterations)"}.get(phase, phase))
             bottom = [b + v for b, v in zip(bottom, vals)]
-        # The resident loop does not time its phases apart (they run in one submit): its rows are all "rest".
-        resident = any(b == 0 and float(r["seconds"]) > 0 for r, b in zip(gpu, bottom))
         rest = [float(r["seconds"]) - b for r, b in zip(gpu, bottom)]
-        bx.bar(labels, rest, bottom=bottom, color="lightgrey",
-               label="read, triangulate, upload, fetch" + (" (resident loop: all of refinement too)" if resident else ""))
+        bx.bar(labels, rest, bottom=bottom, color="lightgrey", label="read, triangulate, upload, fetch")
         bx.tick_params(axis="x", labelsize=6)
         bx.set_ylabel("seconds")
         bx.set_title("where the GPU runs' time goes")
