@@ -286,6 +286,11 @@ ResidentCapacity reserve_resident(B& b) {
   }
   for (uint32_t k : {GDMR_BUF_WORK_IN, GDMR_BUF_WORK_OUT, GDMR_BUF_WORK_FLAG}) b.ensure(k, 4 * (2 * cap.triangles + 64));
   b.ensure(GDMR_BUF_SCAN, 8 * gpu_scan_tiles(cap.triangles));
+  // Candidate pools and winner records for a third of the triangles (a classify or a set that needs more halts the
+  // batch, which runs again after they grow: cheap early, when meshes are small and poor triangles many).
+  b.ensure(GDMR_BUF_CANDS, 56 * (cap.triangles / 3));
+  b.ensure(GDMR_BUF_FOOTPRINT, 4 * 8 * (cap.triangles / 3));
+  b.ensure(GDMR_BUF_WINNERS, 16 * (cap.triangles / 3));
   cap.work = std::min({b.buffer_bytes(GDMR_BUF_WORK_IN), b.buffer_bytes(GDMR_BUF_WORK_OUT), b.buffer_bytes(GDMR_BUF_WORK_FLAG)}) / 4;
   cap.winners = b.buffer_bytes(GDMR_BUF_WINNERS) / 16;
   return cap;
@@ -315,15 +320,21 @@ bool resident_outcome(B& b, const uint32_t* loop, uint32_t& iterations, uint64_t
     case GDMR_HALT_GROW: {
       b.mark_claims_dirty();  // the halt may have come after the claims
       const GpuCounters c = b.read_counters();
-      if (c.pools_overflowed()) {
-        b.ensure(GDMR_BUF_CANDS, uint64_t(56) * c.v[GDMR_CNT_CANDS] + 56);
-        b.ensure(GDMR_BUF_FOOTPRINT, uint64_t(4) * c.v[GDMR_CNT_FOOTPRINT] + 4);
+      if (c.pools_overflowed()) {  // twice what this classify wanted: the next iterations want more
+        b.ensure(GDMR_BUF_CANDS, uint64_t(56) * 2 * c.v[GDMR_CNT_CANDS] + 56);
+        b.ensure(GDMR_BUF_FOOTPRINT, uint64_t(4) * 2 * c.v[GDMR_CNT_FOOTPRINT] + 4);
       }
       if (loop[GDMR_LOOP_NEED_TRIS] > GDMR_MAX_TRIANGLES)
         throw LimitError("mesh would exceed the 2^30 triangles an edge reference can address");
-      b.reserve(std::max(loop[GDMR_LOOP_NEED_VERTS], loop[GDMR_LOOP_NV]), std::max(loop[GDMR_LOOP_NEED_TRIS], loop[GDMR_LOOP_NT]));
+      // With room for the iteration after as well (meshes grow by a similar factor each iteration).
+      auto ahead = [](uint64_t need, uint64_t now, uint64_t limit) {
+        need = std::max(need, now);
+        return static_cast<uint32_t>(std::min<uint64_t>(need + (need - std::min(need, now)) + 1024, limit));
+      };
+      b.reserve(ahead(loop[GDMR_LOOP_NEED_VERTS], loop[GDMR_LOOP_NV], GDMR_NONE - 1),
+                ahead(loop[GDMR_LOOP_NEED_TRIS], loop[GDMR_LOOP_NT], GDMR_MAX_TRIANGLES));
       const uint64_t need_w = loop[GDMR_LOOP_NEED_WINNERS];
-      b.ensure(GDMR_BUF_WINNERS, 16 * need_w);
+      b.ensure(GDMR_BUF_WINNERS, 16 * 2 * need_w);
       for (uint32_t k : {GDMR_BUF_WORK_IN, GDMR_BUF_WORK_OUT, GDMR_BUF_WORK_FLAG}) b.ensure(k, 4 * 6 * need_w);
       return false;
     }
