@@ -268,15 +268,37 @@ inline const std::vector<ResidentStep>& resident_iteration_steps() {
 
 // The host side of a resident batch for either GPU host `B`, which provides: buffer_bytes(b), ensure(b, bytes),
 // reserve(vertices, triangles), read_counters(), swap_work(count), flip_impl(), set_counts(nt, nv),
-// mark_claims_dirty(), num_triangles(), num_vertices().
+// mark_claims_dirty(), num_triangles(), num_vertices(), and max_dispatch_items(): the most invocations one dispatch
+// may have (Vulkan: maxComputeWorkGroupCount x 128; CUDA's grid-stride kernels: no limit).
 
-// Capacities for a batch: 1.5x the mesh now (the device halts for more), work lists long enough for any flip round
-// (a round queues at most 4 edges per flip, and a flip takes two triangles).
+// The most triangles a resident batch may reach on such a device: its flip rounds dispatch up to 2 per triangle.
+inline uint64_t resident_triangle_limit(uint64_t max_dispatch_items) {
+  return std::min<uint64_t>(GDMR_MAX_TRIANGLES, max_dispatch_items / 2 - 64);
+}
+[[noreturn]] inline void resident_too_large(uint64_t triangles, uint64_t limit) {
+  throw LimitError("the GPU-resident loop would need " + std::to_string(triangles) + " triangles, more than the " +
+                   std::to_string(limit) + " this device's dispatch limit allows it (--loop passes goes further)");
+}
+
+// Capacities for a batch of `iterations`. Every growth halt costs a submit and the batch's remaining (empty)
+// dispatches, so the host reserves for the growth it expects: meshes grow by up to ~1.5x per iteration while small,
+// so a small mesh gets 1.5x per iteration of the batch (at most 16x, and no more than 4M triangles beyond 2x); a
+// large one 2x (1.5x for a single iteration). The device halts for more when that is not enough. Work lists are
+// long enough for any flip round (a round queues at most 4 edges per flip, and a flip takes two triangles).
+inline double resident_headroom(uint64_t triangles, uint32_t iterations) {
+  const double base = iterations > 1 ? 2.0 : 1.5;
+  double grow = std::min(std::pow(1.5, iterations), 16.0);
+  grow = std::min(grow, double(4u << 20) / std::max<uint64_t>(triangles, 1));
+  return std::max(base, grow);
+}
 template <class B>
-ResidentCapacity reserve_resident(B& b) {
+ResidentCapacity reserve_resident(B& b, uint32_t iterations) {
   const uint64_t nt = b.num_triangles(), nv = b.num_vertices();
-  b.reserve(static_cast<uint32_t>(std::min<uint64_t>(nv + nv / 2 + 1024, GDMR_NONE - 1)),
-            static_cast<uint32_t>(std::min<uint64_t>(nt + nt / 2 + 1024, GDMR_MAX_TRIANGLES)));
+  const uint64_t limit = resident_triangle_limit(b.max_dispatch_items());
+  if (nt > limit) resident_too_large(nt, limit);
+  const double f = resident_headroom(nt, iterations);
+  b.reserve(static_cast<uint32_t>(std::min<double>(nv * f + 1024, GDMR_NONE - 1)),
+            static_cast<uint32_t>(std::min<double>(nt * f + 1024, double(limit))));
   ResidentCapacity cap;
   cap.triangles = cap.vertices = UINT64_MAX;
   for (uint32_t k = 0; k < GDMR_NUM_BUFFERS; ++k) {
@@ -284,6 +306,7 @@ ResidentCapacity reserve_resident(B& b) {
     if (kGpuBuffers[k].per == GpuPer::kTriangle) cap.triangles = std::min(cap.triangles, n);
     if (kGpuBuffers[k].per == GpuPer::kVertex) cap.vertices = std::min(cap.vertices, n);
   }
+  cap.triangles = std::min(cap.triangles, limit);
   for (uint32_t k : {GDMR_BUF_WORK_IN, GDMR_BUF_WORK_OUT, GDMR_BUF_WORK_FLAG}) b.ensure(k, 4 * (2 * cap.triangles + 64));
   b.ensure(GDMR_BUF_SCAN, 8 * gpu_scan_tiles(cap.triangles));
   // Candidate pools and winner records for a third of the triangles (a classify or a set that needs more halts the
@@ -326,6 +349,8 @@ bool resident_outcome(B& b, const uint32_t* loop, uint32_t& iterations, uint64_t
       }
       if (loop[GDMR_LOOP_NEED_TRIS] > GDMR_MAX_TRIANGLES)
         throw LimitError("mesh would exceed the 2^30 triangles an edge reference can address");
+      const uint64_t limit = resident_triangle_limit(b.max_dispatch_items());
+      if (loop[GDMR_LOOP_NEED_TRIS] > limit) resident_too_large(loop[GDMR_LOOP_NEED_TRIS], limit);
       // With room for the iteration after as well (meshes grow by a similar factor each iteration).
       auto ahead = [](uint64_t need, uint64_t now, uint64_t limit) {
         need = std::max(need, now);

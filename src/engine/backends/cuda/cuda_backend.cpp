@@ -174,7 +174,7 @@ class CudaBackend final : public CudaBackendApi {
     iterations = std::min(iterations, kMaxResidentBatch);
     std::vector<uint32_t> loop(GDMR_LOOP_WORDS(kMaxResidentBatch));
     while (iterations > 0) {
-      const ResidentCapacity cap = reserve_resident(*this);
+      const ResidentCapacity cap = reserve_resident(*this, iterations);
       const std::vector<uint32_t> init = resident_loop_block(nt_, nv_, room, stop, cap);
       buf_[GDMR_BUF_LOOP].upload(std::span<const uint32_t>(init));
       if (claims_dirty_) {
@@ -266,6 +266,7 @@ class CudaBackend final : public CudaBackendApi {
     nv_ = nv;
   }
   void mark_claims_dirty() { claims_dirty_ = true; }
+  uint64_t max_dispatch_items() const { return UINT64_MAX; }  // grid-stride kernels: any count
 
   std::vector<CudaPassProfile> profile() const override {
     std::vector<CudaPassProfile> out;

@@ -160,7 +160,7 @@ class VulkanBackend final : public VulkanBackendApi {
     iterations = std::min(iterations, kMaxResidentBatch);
     std::vector<uint32_t> loop(GDMR_LOOP_WORDS(kMaxResidentBatch));
     while (iterations > 0) {
-      const ResidentCapacity cap = reserve_resident(*this);
+      const ResidentCapacity cap = reserve_resident(*this, iterations);
       // The device sizes the dispatches, so the host checks up front that the largest it may ask for is allowed
       // (maxComputeWorkGroupCount; throws naming the pass when not).
       classify_segments_->groups_for(cap.triangles);
@@ -267,6 +267,7 @@ class VulkanBackend final : public VulkanBackendApi {
     nv_ = nv;
   }
   void mark_claims_dirty() { claims_dirty_ = true; }
+  uint64_t max_dispatch_items() const { return uint64_t(ctx_->limits().maxComputeWorkGroupCount[0]) * 128; }
 
   std::vector<PassProfile> profile() const override {
     std::vector<PassProfile> out;
