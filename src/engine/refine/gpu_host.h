@@ -280,23 +280,27 @@ inline uint64_t resident_triangle_limit(uint64_t max_dispatch_items) {
                    std::to_string(limit) + " this device's dispatch limit allows it (--loop passes goes further)");
 }
 
-// Capacities for a batch of `iterations`. Every growth halt costs a submit and the batch's remaining (empty)
-// dispatches, so the host reserves for the growth it expects: meshes grow by up to ~1.5x per iteration while small,
-// so a small mesh gets 1.5x per iteration of the batch (at most 16x, and no more than 4M triangles beyond 2x); a
-// large one 2x (1.5x for a single iteration). The device halts for more when that is not enough. Work lists are
-// long enough for any flip round (a round queues at most 4 edges per flip, and a flip takes two triangles).
-inline double resident_headroom(uint64_t triangles, uint32_t iterations) {
-  const double base = iterations > 1 ? 2.0 : 1.5;
-  double grow = std::min(std::pow(1.5, iterations), 16.0);
-  grow = std::min(grow, double(4u << 20) / std::max<uint64_t>(triangles, 1));
-  return std::max(base, grow);
-}
+// Capacities for a batch of `iterations`. Every growth halt costs a submit, the batch's remaining (empty) dispatches
+// and a reallocation, so the host reserves for the growth it expects: the per-iteration growth factor of the
+// batches so far (ResidentGrowth), over the whole batch, at least 1.5x and at most 16x. The device halts for more
+// when that is not enough. Work lists are long enough for any flip round (a round queues at most 4 edges per
+// flip, and a flip takes two triangles).
+struct ResidentGrowth {
+  double per_iteration = 1.5;  // triangles after / before one iteration, from the last batch (a guess before it)
+  // After a submit that completed `done` iterations taking the mesh from `before` to `after` triangles.
+  void observe(uint64_t before, uint64_t after, uint32_t done) {
+    if (done > 0 && before > 0 && after >= before) per_iteration = std::pow(double(after) / double(before), 1.0 / done);
+  }
+  double headroom(uint32_t iterations) const {
+    return std::clamp(std::pow(per_iteration, double(iterations)), 1.5, 16.0);
+  }
+};
 template <class B>
-ResidentCapacity reserve_resident(B& b, uint32_t iterations) {
+ResidentCapacity reserve_resident(B& b, uint32_t iterations, const ResidentGrowth& growth) {
   const uint64_t nt = b.num_triangles(), nv = b.num_vertices();
   const uint64_t limit = resident_triangle_limit(b.max_dispatch_items());
   if (nt > limit) resident_too_large(nt, limit);
-  const double f = resident_headroom(nt, iterations);
+  const double f = growth.headroom(iterations);
   b.reserve(static_cast<uint32_t>(std::min<double>(nv * f + 1024, GDMR_NONE - 1)),
             static_cast<uint32_t>(std::min<double>(nt * f + 1024, double(limit))));
   ResidentCapacity cap;

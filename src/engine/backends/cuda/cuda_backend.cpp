@@ -7,6 +7,7 @@
 #include <cuda_runtime_api.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdlib>
@@ -119,6 +120,7 @@ class CudaBackend final : public CudaBackendApi {
     work_count_ = 0;
     epoch_ = 0;
     claims_dirty_ = false;  // CudaBuffer zero-fills: mis_claim and win_at start clean
+    growth_ = ResidentGrowth{};
     params_ = PassParams{};
     params_.ratio_bound2 = gpu_ratio_bound2(opt);
     params_.max_area = opt.max_area;
@@ -174,7 +176,7 @@ class CudaBackend final : public CudaBackendApi {
     iterations = std::min(iterations, kMaxResidentBatch);
     std::vector<uint32_t> loop(GDMR_LOOP_WORDS(kMaxResidentBatch));
     while (iterations > 0) {
-      const ResidentCapacity cap = reserve_resident(*this, iterations);
+      const ResidentCapacity cap = reserve_resident(*this, iterations, growth_);
       const std::vector<uint32_t> init = resident_loop_block(nt_, nv_, room, stop, cap);
       buf_[GDMR_BUF_LOOP].upload(std::span<const uint32_t>(init));
       if (claims_dirty_) {
@@ -187,11 +189,17 @@ class CudaBackend final : public CudaBackendApi {
       const unsigned grid[GDMR_NUM_SLOTS] = {grid_for(cap.triangles, 128), grid_for(cap.triangles, 128),
                                              grid_for(cand_cap, 128),     grid_for(gpu_scan_tiles(cap.triangles), 1),
                                              grid_for(cap.winners, 128),  grid_for(cap.work, 128)};
+      const auto t0 = std::chrono::steady_clock::now();
       for (uint32_t i = 0; i < iterations; ++i) launch_resident_iteration(grid);
       buf_[GDMR_BUF_LOOP].download_bytes(loop.data(), 4 * size_t(GDMR_LOOP_WORDS(iterations)));
+      host_time("host: resident launches + wait", t0);
       if (profiler_) profiler_->collect(profile_);
       ++out.submits;
-      if (resident_outcome(*this, loop.data(), iterations, room, out)) return;
+      const uint64_t before = nt_;
+      const size_t done_before = out.iterations.size();
+      const bool over = resident_outcome(*this, loop.data(), iterations, room, out);
+      growth_.observe(before, nt_, static_cast<uint32_t>(out.iterations.size() - done_before));
+      if (over) return;
     }
   }
 
@@ -296,7 +304,9 @@ class CudaBackend final : public CudaBackendApi {
   // Grows a buffer to at least `bytes` (geometrically, so repeated growth stays amortised).
   void ensure(uint32_t b, size_t bytes) {
     if (buf_[b].size() >= bytes) return;
+    const auto t0 = std::chrono::steady_clock::now();
     buf_[b].grow(std::max<size_t>(bytes, buf_[b].size() + buf_[b].size() / 2));
+    host_time("host: buffer growth", t0);
   }
   void reserve(uint32_t vertices, uint32_t triangles) {
     if (triangles > GDMR_MAX_TRIANGLES) throw LimitError("mesh would exceed the 2^30 triangles an edge reference can address");
@@ -398,6 +408,14 @@ class CudaBackend final : public CudaBackendApi {
       }
     }
   }
+  // With --profile, host-side time of the resident loop and of buffer growth, listed beside the kernels.
+  void host_time(const char* name, std::chrono::steady_clock::time_point t0) {
+    if (!profiler_) return;
+    CudaPassProfile& p = profile_[name];
+    p.name = name;
+    p.ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    ++p.dispatches;
+  }
   // Launches a kernel (blocks == 0: one thread per args.p.n item), noting it for error messages and the profile.
   void launch_counted(Kernel k, const PassArgs& a, unsigned blocks, bool profiled) {
     const std::string kernel = cuda::kernel_name(k);
@@ -417,6 +435,7 @@ class CudaBackend final : public CudaBackendApi {
   PassParams params_;
   uint32_t nv_ = 0, nt_ = 0, ns_ = 0, epoch_ = 0, work_count_ = 0;
   bool claims_dirty_ = false;  // mis_claim / win_at hold marks the resident loop must clear first
+  ResidentGrowth growth_;      // how fast the mesh grew in the resident loop's last batch
   std::string kernels_in_step_;  // kernels the running pass has launched, for error messages
 };
 

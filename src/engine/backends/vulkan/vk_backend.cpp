@@ -1,6 +1,7 @@
 #include "backends/vulkan/vk_backend.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -99,6 +100,7 @@ class VulkanBackend final : public VulkanBackendApi {
     work_count_ = 0;
     epoch_ = 0;
     claims_dirty_ = true;  // mis_claim and win_at start undefined: the first resident batch clears them
+    growth_ = ResidentGrowth{};
     params_ = PassParams{};
     params_.ratio_bound2 = gpu_ratio_bound2(opt);
     params_.max_area = opt.max_area;
@@ -160,7 +162,7 @@ class VulkanBackend final : public VulkanBackendApi {
     iterations = std::min(iterations, kMaxResidentBatch);
     std::vector<uint32_t> loop(GDMR_LOOP_WORDS(kMaxResidentBatch));
     while (iterations > 0) {
-      const ResidentCapacity cap = reserve_resident(*this, iterations);
+      const ResidentCapacity cap = reserve_resident(*this, iterations, growth_);
       // The device sizes the dispatches, so the host checks up front that the largest it may ask for is allowed
       // (maxComputeWorkGroupCount; throws naming the pass when not).
       classify_segments_->groups_for(cap.triangles);
@@ -169,6 +171,7 @@ class VulkanBackend final : public VulkanBackendApi {
       const VkDeviceSize loop_bytes = 4 * VkDeviceSize(GDMR_LOOP_WORDS(iterations));
       StagingBuffer& st = ctx_->staging();
       sync_table();
+      const auto t0 = std::chrono::steady_clock::now();
       record([&](VkCommandBuffer cmd) {
         vkCmdUpdateBuffer(cmd, buf_[GDMR_BUF_LOOP].handle(), 0, 4 * init.size(), init.data());
         if (claims_dirty_) {
@@ -183,10 +186,15 @@ class VulkanBackend final : public VulkanBackendApi {
         transfer_to_host_barrier(cmd);
       });
       claims_dirty_ = false;
+      host_time("host: resident record + submit + wait", t0);
       ++out.submits;
       st.invalidate();
       std::memcpy(loop.data(), st.mapped(), loop_bytes);
-      if (resident_outcome(*this, loop.data(), iterations, room, out)) return;
+      const uint64_t before = nt_;
+      const size_t done_before = out.iterations.size();
+      const bool over = resident_outcome(*this, loop.data(), iterations, room, out);
+      growth_.observe(before, nt_, static_cast<uint32_t>(out.iterations.size() - done_before));
+      if (over) return;
     }
   }
 
@@ -315,7 +323,9 @@ class VulkanBackend final : public VulkanBackendApi {
     if (buf_[b].size() >= bytes) return;
     const VkDeviceSize grown = std::max<VkDeviceSize>(bytes, buf_[b].size() + buf_[b].size() / 2);
     check_budget(grown - buf_[b].size(), kGpuBuffers[b].name);
+    const auto t0 = std::chrono::steady_clock::now();
     buf_[b].grow(grown);
+    host_time("host: buffer growth", t0);
     table_dirty_ = true;
   }
   void reserve(uint32_t vertices, uint32_t triangles) {
@@ -467,6 +477,14 @@ class VulkanBackend final : public VulkanBackendApi {
       }
     }
   }
+  // With --profile, host-side time of the resident loop and of buffer growth, listed beside the GPU passes.
+  void host_time(const char* name, std::chrono::steady_clock::time_point t0) {
+    if (!profiler_) return;
+    PassProfile& p = profile_[name];
+    p.name = name;
+    p.ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    ++p.dispatches;
+  }
   void note_pass(const char* name) {
     if (passes_in_submit_.find(name) != std::string::npos) return;
     passes_in_submit_ += (passes_in_submit_.empty() ? "" : ", ") + std::string(name);
@@ -479,6 +497,7 @@ class VulkanBackend final : public VulkanBackendApi {
       flip_apply_, flip_link_, mis_claim_, mis_check_, loop_plan_, scan_reduce_, scan_tiles_, scan_emit_;
   std::map<std::string, ComputePipeline*> resident_passes_;  // the passes of resident_iteration_steps(), by name
   bool claims_dirty_ = false;  // mis_claim / win_at hold marks the resident loop must clear first
+  ResidentGrowth growth_;      // how fast the mesh grew in the resident loop's last batch
   std::unique_ptr<Profiler> profiler_;
   std::map<std::string, PassProfile> profile_;
   std::string passes_in_submit_;  // names of the passes recorded in the current submit, for error messages

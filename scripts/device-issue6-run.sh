@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# One call on a GPU machine (under 10 minutes, every step under `timeout`): what issue 6 measures, when device time
+# allows only one call. In order:
+#   1. the CUDA test suites (the Vulkan ones ran on this card in the previous call of scripts/device-run.sh's kind);
+#   2. Lake Superior -q30 at 1.6M, 3.9M and 15.7M triangles: Vulkan and CUDA with the host MIS, the device MIS in the
+#      GPU-resident loop, and the device MIS driven pass by pass; then the serial reference (host MIS, the paper's);
+#   3. the scale series with the resident loop (Vulkan, CUDA): Lake Superior at ~110M (the >= 100M run, checked)
+#      and ~64M, the square with 50 holes at ~1M, 4M, 16M and 64M.
+# Every mesh goes through the exact checker once (--check-distinct). Results in $OUT: backends.csv/.md (step 2),
+# scale.csv and scale_*.md (step 3), gpu.txt, cuda_tests.log. Expects .devbin/ (scripts/make-device-bundle.sh) and
+# .gl/ as scripts/device-run.sh.
+set -uo pipefail
+cd "$(dirname "$0")/.."
+out="${OUT:-out/device}"
+. scripts/device-env.sh
+baked=$(cat .devbin/source_dir 2>/dev/null || echo /work/main)
+if [ ! -e "$baked/assets" ]; then mkdir -p "$(dirname "$baked")" && ln -sfn "$PWD" "$baked"; fi
+b=./.devbin/bench_backends
+batch="${GDMR_BATCH:-8}"
+echo "== cuda tests $(date -u +%T)"
+timeout "${GDMR_TEST_SECONDS:-70}" ./.devbin/gdmr_tests --gtest_filter='*cuda*:*Cuda*' > "$out/cuda_tests.log" 2>&1
+echo "gdmr_tests exit $?"; grep -E "FAILED|PASSED" "$out/cuda_tests.log" | tail -12
+echo "== lake comparison $(date -u +%T)"
+timeout "${GDMR_BENCH_SECONDS:-130}" $b assets/lake_superior.poly 30 0.08 0.032 0.008 --backends vulkan,cuda \
+  --mis host,device,device-passes --batch "$batch" --check-distinct --cgal-max-triangles 0 --csv "$out/backends.csv" \
+  | tee "$out/backends_gpu.md"
+timeout "${GDMR_SERIAL_SECONDS:-100}" $b assets/lake_superior.poly 30 0.08 0.032 0.008 --backends cpu --mis host \
+  --check-distinct --cgal-max-triangles 0 --csv "$out/backends.csv" | tee "$out/backends_cpu.md"
+common=(--mis device --batch "$batch" --check-distinct --cgal-max-triangles 0 --csv "$out/scale.csv")
+step() {  # step NAME SECONDS bench_backends arguments...
+  local name=$1 secs=$2
+  shift 2
+  echo "== $name (limit ${secs} s) $(date -u +%T)"
+  timeout "$secs" $b "$@" "${common[@]}" | tee "$out/scale_$name.md"
+  echo "== $name: exit ${PIPESTATUS[0]} $(date -u +%T)"
+}
+step lake_110m "${GDMR_LARGE_SECONDS:-120}" assets/lake_superior.poly 30 0.00115 --backends vulkan,cuda
+step lake_64m 60 assets/lake_superior.poly 30 0.00197 --backends vulkan,cuda
+step square_series 90 assets/square_holes.poly 30 1.3e-6 3.2e-7 8e-8 2e-8 --backends vulkan,cuda
+free -g | head -2
