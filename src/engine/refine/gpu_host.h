@@ -381,4 +381,24 @@ bool resident_outcome(B& b, const uint32_t* loop, uint32_t& iterations, uint64_t
                          std::to_string(loop[GDMR_LOOP_HALT]) + ")");
 }
 
+// The resident loop's batches, for either GPU host: reserve, then `submit(cap, init, iterations, loop)` records or
+// queues `iterations` iterations starting from the state block `init` and copies the block back into `loop`; the
+// outcome is read and acted on, and the host submits again until the iterations are done or a stop comes.
+template <class B, class Submit>
+void run_resident_batches(B& b, uint32_t iterations, uint64_t room, double stop, ResidentGrowth& growth,
+                          ResidentBatch& out, Submit&& submit) {
+  iterations = std::min(iterations, kMaxResidentBatch);
+  std::vector<uint32_t> loop(GDMR_LOOP_WORDS(kMaxResidentBatch));
+  while (iterations > 0) {
+    const ResidentCapacity cap = reserve_resident(b, iterations, growth);
+    submit(cap, resident_loop_block(b.num_triangles(), b.num_vertices(), room, stop, cap), iterations, loop.data());
+    ++out.submits;
+    const uint64_t before = b.num_triangles();
+    const size_t done_before = out.iterations.size();
+    const bool over = resident_outcome(b, loop.data(), iterations, room, out);
+    growth.observe(before, b.num_triangles(), static_cast<uint32_t>(out.iterations.size() - done_before));
+    if (over) return;
+  }
+}
+
 }  // namespace gdmr

@@ -173,11 +173,8 @@ class CudaBackend final : public CudaBackendApi {
   // (resident_iteration_steps(), refine/gpu_host.h) are queued back to back on the stream, their counts on the
   // device; then one copy of the state block comes back, and the host acts on a halt and launches again.
   void resident_impl(uint32_t iterations, uint64_t room, double stop, ResidentBatch& out) {
-    iterations = std::min(iterations, kMaxResidentBatch);
-    std::vector<uint32_t> loop(GDMR_LOOP_WORDS(kMaxResidentBatch));
-    while (iterations > 0) {
-      const ResidentCapacity cap = reserve_resident(*this, iterations, growth_);
-      const std::vector<uint32_t> init = resident_loop_block(nt_, nv_, room, stop, cap);
+    run_resident_batches(*this, iterations, room, stop, growth_, out,
+                         [&](const ResidentCapacity& cap, const std::vector<uint32_t>& init, uint32_t n, uint32_t* loop) {
       buf_[GDMR_BUF_LOOP].upload(std::span<const uint32_t>(init));
       if (claims_dirty_) {
         GDMR_CUDA_CHECK(cudaMemset(buf_[GDMR_BUF_MIS_CLAIM].data(), 0, buf_[GDMR_BUF_MIS_CLAIM].size()));
@@ -190,18 +187,13 @@ class CudaBackend final : public CudaBackendApi {
                                              grid_for(cand_cap, 128),     grid_for(gpu_scan_tiles(cap.triangles), 1),
                                              grid_for(cap.winners, 128),  grid_for(cap.work, 128)};
       const auto t0 = std::chrono::steady_clock::now();
-      for (uint32_t i = 0; i < iterations; ++i) launch_resident_iteration(grid);
-      buf_[GDMR_BUF_LOOP].download_bytes(loop.data(), 4 * size_t(GDMR_LOOP_WORDS(iterations)));
+      for (uint32_t i = 0; i < n; ++i) launch_resident_iteration(grid);
+      buf_[GDMR_BUF_LOOP].download_bytes(loop, 4 * size_t(GDMR_LOOP_WORDS(n)));
       host_time("host: resident launches + wait", t0);
       if (profiler_) profiler_->collect(profile_);
-      ++out.submits;
-      const uint64_t before = nt_;
-      const size_t done_before = out.iterations.size();
-      const bool over = resident_outcome(*this, loop.data(), iterations, room, out);
-      growth_.observe(before, nt_, static_cast<uint32_t>(out.iterations.size() - done_before));
-      if (over) return;
-    }
+    });
   }
+
 
   void insert_impl(const CandidateSet& set, std::span<const uint32_t> winners) {
     if (winners.empty()) return;

@@ -159,16 +159,13 @@ class VulkanBackend final : public VulkanBackendApi {
   // refine/gpu_host.h) with indirect dispatches, then copies the state block to the staging buffer; the host reads
   // that block and, when the device halted the batch, grows buffers or finishes flips and submits again.
   void resident_impl(uint32_t iterations, uint64_t room, double stop, ResidentBatch& out) {
-    iterations = std::min(iterations, kMaxResidentBatch);
-    std::vector<uint32_t> loop(GDMR_LOOP_WORDS(kMaxResidentBatch));
-    while (iterations > 0) {
-      const ResidentCapacity cap = reserve_resident(*this, iterations, growth_);
+    run_resident_batches(*this, iterations, room, stop, growth_, out,
+                         [&](const ResidentCapacity& cap, const std::vector<uint32_t>& init, uint32_t n, uint32_t* loop) {
       // The device sizes the dispatches, so the host checks up front that the largest it may ask for is allowed
       // (maxComputeWorkGroupCount; throws naming the pass when not).
       classify_segments_->groups_for(cap.triangles);
       flip_mark_->groups_for(cap.work);
-      const std::vector<uint32_t> init = resident_loop_block(nt_, nv_, room, stop, cap);
-      const VkDeviceSize loop_bytes = 4 * VkDeviceSize(GDMR_LOOP_WORDS(iterations));
+      const VkDeviceSize loop_bytes = 4 * VkDeviceSize(GDMR_LOOP_WORDS(n));
       StagingBuffer& st = ctx_->staging();
       sync_table();
       const auto t0 = std::chrono::steady_clock::now();
@@ -179,7 +176,7 @@ class VulkanBackend final : public VulkanBackendApi {
           vkCmdFillBuffer(cmd, buf_[GDMR_BUF_WIN_AT].handle(), 0, VK_WHOLE_SIZE, 0);
         }
         transfer_to_compute_barrier(cmd);
-        for (uint32_t i = 0; i < iterations; ++i) record_resident_iteration(cmd);
+        for (uint32_t i = 0; i < n; ++i) record_resident_iteration(cmd);
         compute_to_transfer_barrier(cmd);
         const VkBufferCopy region{0, 0, loop_bytes};
         vkCmdCopyBuffer(cmd, buf_[GDMR_BUF_LOOP].handle(), st.handle(), 1, &region);
@@ -187,16 +184,11 @@ class VulkanBackend final : public VulkanBackendApi {
       });
       claims_dirty_ = false;
       host_time("host: resident record + submit + wait", t0);
-      ++out.submits;
       st.invalidate();
-      std::memcpy(loop.data(), st.mapped(), loop_bytes);
-      const uint64_t before = nt_;
-      const size_t done_before = out.iterations.size();
-      const bool over = resident_outcome(*this, loop.data(), iterations, room, out);
-      growth_.observe(before, nt_, static_cast<uint32_t>(out.iterations.size() - done_before));
-      if (over) return;
-    }
+      std::memcpy(loop, st.mapped(), loop_bytes);
+    });
   }
+
 
   void insert_impl(const CandidateSet& set, std::span<const uint32_t> winners) {
     if (winners.empty()) return;
