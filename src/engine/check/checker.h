@@ -49,6 +49,13 @@ struct CheckOptions {
   const Pslg* pslg = nullptr;
 
   size_t max_messages = 20;  // errors beyond this are counted, not described
+
+  // Worker threads for the per-triangle, per-edge and per-vertex passes; 0: std::thread::hardware_concurrency().
+  // A mesh of fewer than parallel_min_triangles triangles is checked on the calling thread. The report does not
+  // depend on either: the passes cut the mesh into fixed chunks (check/parallel_chunks.h) and merge their
+  // messages, counts and sums in chunk order, so messages come out exactly as from a serial loop.
+  unsigned threads = 0;
+  size_t parallel_min_triangles = 100000;
 };
 
 struct CheckReport {

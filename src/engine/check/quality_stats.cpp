@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <vector>
 
+#include "check/parallel_chunks.h"
 #include "check/scaled_check.h"
 #include "core/geometry.h"
 
@@ -46,22 +48,33 @@ int angle_bin(double deg) {
   return std::clamp(b, 0, 17);
 }
 
-QualityStats quality_stats(const Mesh& m) {
-  if (std::optional<QualityStats> framed = quality_stats_in_frame(m)) return *framed;  // coordinates far from 1
+namespace {
+
+// One chunk's share: the statistics of its triangles, with the sums and squared lengths kept apart.
+struct Part {
   QualityStats s;
+  double quality_sum = 0;
+  CompensatedSum area;  // a million areas of very different sizes would otherwise lose digits the checker's
+                        // total-area comparison (relative 1e-9) cares about
+  double shortest2 = std::numeric_limits<double>::infinity(), longest2 = 0;
+  Part() {
+    const double inf = std::numeric_limits<double>::infinity();
+    s.min_angle_deg = inf;
+    s.max_angle_deg = -inf;
+    s.min_quality = inf;
+    s.min_area = inf;
+    s.max_area = -inf;
+    s.shortest_edge = inf;
+    s.longest_edge = 0;
+    s.shortest_altitude = inf;
+  }
+};
+
+void measure(const Mesh& m, uint32_t begin, uint32_t end, Part& p) {
+  QualityStats& s = p.s;
   const double inf = std::numeric_limits<double>::infinity();
-  s.min_angle_deg = inf;
-  s.max_angle_deg = -inf;
-  s.min_quality = inf;
-  s.min_area = inf;
-  s.max_area = -inf;
-  s.shortest_edge = inf;
-  s.longest_edge = 0;
-  s.shortest_altitude = inf;
-  double quality_sum = 0, area_sum = 0, area_c = 0;
-  double shortest2 = inf, longest2 = 0;
-  const uint32_t nt = m.num_triangles(), nv = m.num_vertices();
-  for (uint32_t t = 0; t < nt; ++t) {
+  const uint32_t nv = m.num_vertices();
+  for (uint32_t t = begin; t < end; ++t) {
     const uint32_t a = m.tri_v[3 * t], b = m.tri_v[3 * t + 1], c = m.tri_v[3 * t + 2];
     if (a >= nv || b >= nv || c >= nv) continue;
     const TriangleShape sh = shape(m.points[a], m.points[b], m.points[c]);
@@ -79,21 +92,17 @@ QualityStats quality_stats(const Mesh& m) {
     s.max_angle_deg = std::max(s.max_angle_deg, hi);
 
     const double q = sh.quality();
-    quality_sum += q;
+    p.quality_sum += q;
     s.min_quality = std::min(s.min_quality, q);
     s.max_radius_edge = std::max(s.max_radius_edge, sh.area != 0 ? std::sqrt(sh.radius_edge2()) : inf);
 
     s.min_area = std::min(s.min_area, sh.area);
     s.max_area = std::max(s.max_area, sh.area);
-    // Neumaier summation: a million areas of very different sizes would otherwise lose digits that the checker's
-    // total-area comparison (relative 1e-9) cares about.
-    const double y = area_sum + sh.area;
-    area_c += std::fabs(area_sum) >= std::fabs(sh.area) ? (area_sum - y) + sh.area : (sh.area - y) + area_sum;
-    area_sum = y;
+    p.area.add(sh.area);
 
     const double l_lo = sh.shortest2(), l_hi = sh.longest2();
-    shortest2 = std::min(shortest2, l_lo);
-    longest2 = std::max(longest2, l_hi);
+    p.shortest2 = std::min(p.shortest2, l_lo);
+    p.longest2 = std::max(p.longest2, l_hi);
     // Shortest altitude is 2A over the longest edge; aspect ratio = longest / altitude = longest^2 / (2|A|).
     const double abs_area = std::fabs(sh.area);
     const double longest = std::sqrt(l_hi);
@@ -102,11 +111,54 @@ QualityStats quality_stats(const Mesh& m) {
     s.max_aspect_ratio = std::max(s.max_aspect_ratio, aspect);
     ++s.aspect_histogram[aspect_bin(aspect)];
   }
+}
+
+template <size_t N>
+void add_histogram(std::array<uint64_t, N>& to, const std::array<uint64_t, N>& from) {
+  for (size_t i = 0; i < N; ++i) to[i] += from[i];
+}
+
+}  // namespace
+
+QualityStats quality_stats(const Mesh& m, unsigned threads, size_t parallel_min_triangles) {
+  if (std::optional<QualityStats> framed = quality_stats_in_frame(m, threads, parallel_min_triangles))
+    return *framed;  // coordinates far from 1
+  const uint32_t nt = m.num_triangles();
+  std::vector<Part> parts(num_chunks(nt));
+  for_each_chunk(nt, check_threads(threads, nt, parallel_min_triangles),
+                 [&](size_t k, size_t begin, size_t end) {
+                   Part p;  // on the worker's stack: neighbouring chunks share no cache line while they run
+                   measure(m, static_cast<uint32_t>(begin), static_cast<uint32_t>(end), p);
+                   parts[k] = p;
+                 });
+  // Merged in chunk order; minima and maxima come out as a serial loop's.
+  Part all;
+  QualityStats& s = all.s;
+  CompensatedSum quality_sum;
+  for (const Part& p : parts) {
+    const QualityStats& c = p.s;
+    s.triangles += c.triangles;
+    s.min_angle_deg = std::min(s.min_angle_deg, c.min_angle_deg);
+    s.max_angle_deg = std::max(s.max_angle_deg, c.max_angle_deg);
+    s.min_quality = std::min(s.min_quality, c.min_quality);
+    s.max_radius_edge = std::max(s.max_radius_edge, c.max_radius_edge);
+    s.min_area = std::min(s.min_area, c.min_area);
+    s.max_area = std::max(s.max_area, c.max_area);
+    s.shortest_altitude = std::min(s.shortest_altitude, c.shortest_altitude);
+    s.max_aspect_ratio = std::max(s.max_aspect_ratio, c.max_aspect_ratio);
+    add_histogram(s.angle_histogram, c.angle_histogram);
+    add_histogram(s.min_angle_histogram, c.min_angle_histogram);
+    add_histogram(s.aspect_histogram, c.aspect_histogram);
+    quality_sum.add(p.quality_sum);
+    all.area.add(p.area);
+    all.shortest2 = std::min(all.shortest2, p.shortest2);
+    all.longest2 = std::max(all.longest2, p.longest2);
+  }
   if (s.triangles == 0) return QualityStats{};
-  s.mean_quality = quality_sum / static_cast<double>(s.triangles);
-  s.total_area = area_sum + area_c;
-  s.shortest_edge = std::sqrt(shortest2);
-  s.longest_edge = std::sqrt(longest2);
+  s.mean_quality = quality_sum.value() / static_cast<double>(s.triangles);
+  s.total_area = all.area.value();
+  s.shortest_edge = std::sqrt(all.shortest2);
+  s.longest_edge = std::sqrt(all.longest2);
   return s;
 }
 

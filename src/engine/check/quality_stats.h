@@ -3,6 +3,7 @@
 // viewer's legend and the benchmarks.
 #pragma once
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -28,7 +29,9 @@ struct QualityStats {
   std::array<uint64_t, 16> aspect_histogram{};     // bins per kAspectBinUpper
 };
 
-QualityStats quality_stats(const Mesh& m);
+// threads: workers for meshes of at least parallel_min_triangles triangles (0: std::thread::hardware_concurrency()).
+// The result does not depend on the thread count: fixed chunks, merged in order (check/parallel_chunks.h).
+QualityStats quality_stats(const Mesh& m, unsigned threads = 0, size_t parallel_min_triangles = 100000);
 
 // Which 10-degree bin an angle falls in (0..17). Angles come from acos and carry ~1e-13 degrees of rounding, so a
 // nudge of 1e-9 degrees keeps an angle that is 60 degrees in exact arithmetic in the 60-70 bin.

@@ -31,12 +31,12 @@ std::optional<CheckReport> check_mesh_in_frame(const Mesh& m, const CheckOptions
   return r;
 }
 
-std::optional<QualityStats> quality_stats_in_frame(const Mesh& m) {
+std::optional<QualityStats> quality_stats_in_frame(const Mesh& m, unsigned threads, size_t parallel_min_triangles) {
   const ScaledFrame frame = ScaledFrame::for_points(m.points);
   if (frame.identity()) return std::nullopt;
   Mesh scaled = m;
   frame.to_frame(scaled);
-  QualityStats s = quality_stats(scaled);
+  QualityStats s = quality_stats(scaled, threads, parallel_min_triangles);
   s.min_area = frame.area_to_input(s.min_area);
   s.max_area = frame.area_to_input(s.max_area);
   s.total_area = frame.area_to_input(s.total_area);

@@ -13,6 +13,6 @@ namespace gdmr {
 
 // std::nullopt when the mesh needs no frame (the caller then measures it as it is).
 std::optional<CheckReport> check_mesh_in_frame(const Mesh& m, const CheckOptions& opt);
-std::optional<QualityStats> quality_stats_in_frame(const Mesh& m);
+std::optional<QualityStats> quality_stats_in_frame(const Mesh& m, unsigned threads, size_t parallel_min_triangles);
 
 }  // namespace gdmr
