@@ -17,14 +17,19 @@ baked=$(cat .devbin/source_dir 2>/dev/null || echo /work/main)
 if [ ! -e "$baked/assets" ]; then mkdir -p "$(dirname "$baked")" && ln -sfn "$PWD" "$baked"; fi
 b=./.devbin/bench_backends
 batch="${GDMR_BATCH:-8}"
-echo "== cuda tests $(date -u +%T)"
-timeout "${GDMR_TEST_SECONDS:-70}" ./.devbin/gdmr_tests --gtest_filter='*cuda*:*Cuda*' > "$out/cuda_tests.log" 2>&1
-echo "gdmr_tests exit $?"; grep -E "FAILED|PASSED" "$out/cuda_tests.log" | tail -12
+# Knobs for a short device lease: GDMR_TEST_SECONDS=0 skips the tests; GDMR_LAKE_AREAS / GDMR_SERIAL_AREAS /
+# GDMR_SQUARE_AREAS pick the sizes (defaults below).
+lake_areas=${GDMR_LAKE_AREAS:-0.08 0.032 0.008}
+if [ "${GDMR_TEST_SECONDS:-70}" != 0 ]; then
+  echo "== cuda tests $(date -u +%T)"
+  timeout "${GDMR_TEST_SECONDS:-70}" ./.devbin/gdmr_tests --gtest_filter='*cuda*:*Cuda*' > "$out/cuda_tests.log" 2>&1
+  echo "gdmr_tests exit $?"; grep -E "FAILED|PASSED" "$out/cuda_tests.log" | tail -12
+fi
 echo "== lake comparison $(date -u +%T)"
-timeout "${GDMR_BENCH_SECONDS:-130}" $b assets/lake_superior.poly 30 0.08 0.032 0.008 --backends vulkan,cuda \
+timeout "${GDMR_BENCH_SECONDS:-130}" $b assets/lake_superior.poly 30 $lake_areas --backends vulkan,cuda \
   --mis host,device,device-passes --batch "$batch" --check-distinct --cgal-max-triangles 0 --csv "$out/backends.csv" \
   | tee "$out/backends_gpu.md"
-timeout "${GDMR_SERIAL_SECONDS:-100}" $b assets/lake_superior.poly 30 0.08 0.032 0.008 --backends cpu --mis host \
+timeout "${GDMR_SERIAL_SECONDS:-100}" $b assets/lake_superior.poly 30 ${GDMR_SERIAL_AREAS:-$lake_areas} --backends cpu --mis host \
   --check-distinct --cgal-max-triangles 0 --csv "$out/backends.csv" | tee "$out/backends_cpu.md"
 common=(--mis device --batch "$batch" --check-distinct --cgal-max-triangles 0 --csv "$out/scale.csv")
 step() {  # step NAME SECONDS bench_backends arguments...
@@ -36,5 +41,5 @@ step() {  # step NAME SECONDS bench_backends arguments...
 }
 step lake_110m "${GDMR_LARGE_SECONDS:-120}" assets/lake_superior.poly 30 0.00115 --backends vulkan,cuda
 step lake_64m 60 assets/lake_superior.poly 30 0.00197 --backends vulkan,cuda
-step square_series 90 assets/square_holes.poly 30 1.3e-6 3.2e-7 8e-8 2e-8 --backends vulkan,cuda
+step square_series 90 assets/square_holes.poly 30 ${GDMR_SQUARE_AREAS:-1.3e-6 3.2e-7 8e-8 2e-8} --backends vulkan,cuda
 free -g | head -2
