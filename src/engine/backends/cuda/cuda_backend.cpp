@@ -163,7 +163,13 @@ class CudaBackend final : public CudaBackendApi {
     });
   }
   uint64_t flip() override { return step("flip", [&] { return flip_impl(); }); }
-  void fetch(Mesh& out) override { step("fetch", [&] { fetch_impl(out); }); }
+  void fetch(Mesh& out) override {
+    step("fetch", [&] {
+      const auto t0 = std::chrono::steady_clock::now();
+      fetch_impl(out);
+      host_time("host: fetch (host arrays + download)", t0);
+    });
+  }
   bool run_resident(uint32_t iterations, uint64_t room, double stop, ResidentBatch& out) override {
     step("resident loop", [&] { resident_impl(iterations, room, stop, out); });
     return true;
