@@ -301,8 +301,13 @@ ResidentCapacity reserve_resident(B& b, uint32_t iterations, const ResidentGrowt
   const uint64_t limit = resident_triangle_limit(b.max_dispatch_items());
   if (nt > limit) resident_too_large(nt, limit);
   const double f = growth.headroom(iterations);
-  b.reserve(static_cast<uint32_t>(std::min<double>(nv * f + 1024, GDMR_NONE - 1)),
-            static_cast<uint32_t>(std::min<double>(nt * f + 1024, double(limit))));
+  try {
+    b.reserve(static_cast<uint32_t>(std::min<double>(nv * f + 1024, GDMR_NONE - 1)),
+              static_cast<uint32_t>(std::min<double>(nt * f + 1024, double(limit))));
+  } catch (const LimitError&) {
+    // Headroom is an optimisation: under a memory budget (--gpu-memory) or a full device, go on with what fits; the
+    // device halts for what an iteration really needs, and only that ends the run at the limit.
+  }
   ResidentCapacity cap;
   cap.triangles = cap.vertices = UINT64_MAX;
   for (uint32_t k = 0; k < GDMR_NUM_BUFFERS; ++k) {
@@ -311,13 +316,24 @@ ResidentCapacity reserve_resident(B& b, uint32_t iterations, const ResidentGrowt
     if (kGpuBuffers[k].per == GpuPer::kVertex) cap.vertices = std::min(cap.vertices, n);
   }
   cap.triangles = std::min(cap.triangles, limit);
-  for (uint32_t k : {GDMR_BUF_WORK_IN, GDMR_BUF_WORK_OUT, GDMR_BUF_WORK_FLAG}) b.ensure(k, 4 * (2 * cap.triangles + 64));
+  try {
+    for (uint32_t k : {GDMR_BUF_WORK_IN, GDMR_BUF_WORK_OUT, GDMR_BUF_WORK_FLAG}) b.ensure(k, 4 * (2 * cap.triangles + 64));
+  } catch (const LimitError&) {
+    // The batch may then reach only as many triangles as the work lists serve (a growth halt asks for more).
+    const uint64_t work = std::min({b.buffer_bytes(GDMR_BUF_WORK_IN), b.buffer_bytes(GDMR_BUF_WORK_OUT),
+                                    b.buffer_bytes(GDMR_BUF_WORK_FLAG)}) / 4;
+    cap.triangles = std::min(cap.triangles, work > 128 ? (work - 64) / 2 : 0);
+  }
   b.ensure(GDMR_BUF_SCAN, 8 * gpu_scan_tiles(cap.triangles));
   // Candidate pools and winner records for a third of the triangles (a classify or a set that needs more halts the
   // batch, which runs again after they grow: cheap early, when meshes are small and poor triangles many).
-  b.ensure(GDMR_BUF_CANDS, 56 * (cap.triangles / 3));
-  b.ensure(GDMR_BUF_FOOTPRINT, 4 * 8 * (cap.triangles / 3));
-  b.ensure(GDMR_BUF_WINNERS, 16 * (cap.triangles / 3));
+  try {
+    b.ensure(GDMR_BUF_CANDS, 56 * (cap.triangles / 3));
+    b.ensure(GDMR_BUF_FOOTPRINT, 4 * 8 * (cap.triangles / 3));
+    b.ensure(GDMR_BUF_WINNERS, 16 * (cap.triangles / 3));
+  } catch (const LimitError&) {
+    // As above: the pools then grow when a classify or a set overflows them.
+  }
   cap.work = std::min({b.buffer_bytes(GDMR_BUF_WORK_IN), b.buffer_bytes(GDMR_BUF_WORK_OUT), b.buffer_bytes(GDMR_BUF_WORK_FLAG)}) / 4;
   cap.winners = b.buffer_bytes(GDMR_BUF_WINNERS) / 16;
   return cap;
@@ -360,8 +376,15 @@ bool resident_outcome(B& b, const uint32_t* loop, uint32_t& iterations, uint64_t
         need = std::max(need, now);
         return static_cast<uint32_t>(std::min<uint64_t>(need + (need - std::min(need, now)) + 1024, limit));
       };
-      b.reserve(ahead(loop[GDMR_LOOP_NEED_VERTS], loop[GDMR_LOOP_NV], GDMR_NONE - 1),
-                ahead(loop[GDMR_LOOP_NEED_TRIS], loop[GDMR_LOOP_NT], GDMR_MAX_TRIANGLES));
+      try {
+        b.reserve(ahead(loop[GDMR_LOOP_NEED_VERTS], loop[GDMR_LOOP_NV], GDMR_NONE - 1),
+                  ahead(loop[GDMR_LOOP_NEED_TRIS], loop[GDMR_LOOP_NT], GDMR_MAX_TRIANGLES));
+      } catch (const LimitError&) {  // no room ahead: what this iteration needs, or the limit ends the run
+        b.reserve(std::max(loop[GDMR_LOOP_NEED_VERTS], loop[GDMR_LOOP_NV]), std::max(loop[GDMR_LOOP_NEED_TRIS], loop[GDMR_LOOP_NT]));
+      }
+      // Work lists for the triangles asked for (else the batch's capacity would not rise and it would halt again).
+      for (uint32_t k : {GDMR_BUF_WORK_IN, GDMR_BUF_WORK_OUT, GDMR_BUF_WORK_FLAG})
+        b.ensure(k, 4 * (2 * uint64_t(std::max(loop[GDMR_LOOP_NEED_TRIS], loop[GDMR_LOOP_NT])) + 64));
       const uint64_t need_w = loop[GDMR_LOOP_NEED_WINNERS];
       b.ensure(GDMR_BUF_WINNERS, 16 * 2 * need_w);
       for (uint32_t k : {GDMR_BUF_WORK_IN, GDMR_BUF_WORK_OUT, GDMR_BUF_WORK_FLAG}) b.ensure(k, 4 * 6 * need_w);
