@@ -300,7 +300,9 @@ ResidentCapacity reserve_resident(B& b, uint32_t iterations, const ResidentGrowt
   const uint64_t nt = b.num_triangles(), nv = b.num_vertices();
   const uint64_t limit = resident_triangle_limit(b.max_dispatch_items());
   if (nt > limit) resident_too_large(nt, limit);
-  const double f = growth.headroom(iterations);
+  // At most ~32M triangles of headroom beyond 2x: late batches grow far slower than the last one did (H100, Lake
+  // Superior 110M: without this bound CUDA held 760 B/triangle, 79 GB).
+  const double f = std::min(growth.headroom(iterations), std::max(2.0, 1.0 + double(32u << 20) / std::max<uint64_t>(nt, 1)));
   try {
     b.reserve(static_cast<uint32_t>(std::min<double>(nv * f + 1024, GDMR_NONE - 1)),
               static_cast<uint32_t>(std::min<double>(nt * f + 1024, double(limit))));
