@@ -82,18 +82,6 @@ uint64_t peak_rss_bytes() {
   return static_cast<uint64_t>(u.ru_maxrss) * 1024;
 }
 
-template <class T>
-bool same_array(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
-}
-
-// The same mesh, bit for bit: coordinates, vertex kinds, triangles, their neighbours and subsegment marks (as
-// bench_paper_table compares them).
-bool same_mesh(const Mesh& a, const Mesh& b) {
-  return same_array(a.points, b.points) && same_array(a.vert_kind, b.vert_kind) && same_array(a.tri_v, b.tri_v) &&
-         same_array(a.tri_n, b.tri_n) && same_array(a.tri_seg, b.tri_seg);
-}
-
 // --check-distinct: the first checked mesh of one MIS rule at the current area, with its verdict.
 struct CheckedMesh {
   std::string backend, verdict;  // verdict: ", check ok" or ", CHECK FAILED: ..."

@@ -3,13 +3,27 @@
 #pragma once
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
 #include <string>
 #include <vector>
 
+#include "core/mesh.h"
+
 namespace gdmr::bench {
+
+template <class T>
+bool same_array(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+// The same mesh, bit for bit: coordinates, vertex kinds, triangles, their neighbours and subsegment marks.
+inline bool same_mesh(const Mesh& a, const Mesh& b) {
+  return same_array(a.points, b.points) && same_array(a.vert_kind, b.vert_kind) && same_array(a.tri_v, b.tri_v) &&
+         same_array(a.tri_n, b.tri_n) && same_array(a.tri_seg, b.tri_seg);
+}
 
 using Clock = std::chrono::steady_clock;
 inline double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }

@@ -190,17 +190,6 @@ Outcome refine_timed(Backend& backend, const Mesh& initial, const RefineOptions&
   return out;
 }
 
-template <class T>
-bool same_array(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
-}
-
-// The same mesh, bit for bit: coordinates, vertex kinds, triangles, their neighbours and subsegment marks.
-bool same_mesh(const Mesh& a, const Mesh& b) {
-  return same_array(a.points, b.points) && same_array(a.vert_kind, b.vert_kind) && same_array(a.tri_v, b.tri_v) &&
-         same_array(a.tri_n, b.tri_n) && same_array(a.tri_seg, b.tri_seg);
-}
-
 std::vector<BenchBackend> open_backends(const std::vector<std::string>& names) {
   std::vector<BenchBackend> out;
   for (const std::string& n : names) {
