@@ -61,6 +61,10 @@ inline RefineOptions paper_options(PaperStop stop, bool shells, double max_area)
   RefineOptions o;
   o.quality = true;
   o.concentric_shells = shells;
+  // The paper's rule: plain circumcentres, encroachment by diametral circles (gdmr's defaults are Triangle's
+  // off-centres and lenses; docs/PAPER.md says so).
+  o.off_centres = false;
+  o.diametral_lenses = false;
   if (stop == PaperStop::kPaper) {
     o.min_angle_deg = 20.7;
     o.mean_quality_stop = 0.8;

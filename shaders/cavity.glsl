@@ -26,7 +26,7 @@ void grow_cavity(dvec2 p, uint seed0, uint seed1) {
     for (uint i = 0u; i < 3u; ++i) {
       uint e = GDMR_EDGE_REF(t, i);
       if (e_seg(e) != GDMR_NONE) {
-        if (g_encroached == GDMR_NONE && splittable(e) && encroaches(P(e_org(e)), P(e_dst(e)), p)) g_encroached = e;
+        if (g_encroached == GDMR_NONE && splittable(e) && encroaches(P(e_org(e)), P(e_dst(e)), p, pc.lens)) g_encroached = e;
         continue;
       }
       uint tw = e_twin(e);
@@ -81,7 +81,7 @@ void emit_split(uint e) {
   uint key = e_canon(e);
   if (atomicExchange(g_edge_claim.v[key], pc.epoch) == pc.epoch) return;
   uint a = e_org(key), b = e_dst(key), s = e_seg(key);
-  dvec2 p = split_point(a, b, s);
+  dvec2 p = split_point(key);
   if (p == P(a) || p == P(b)) return;  /* below floating-point resolution */
   if (!split_keeps_orientation(key, p)) return;  /* rounded too far off the edge */
   uint tw = e_twin(key);

@@ -5,7 +5,7 @@
  * each subsegment is examined once, from its canonical side. */
 #include "mesh.glsl"
 #include "predicates.glsl"
-#include "geometry.glsl"
+#include "rules_math.h"
 #include "segment_rules.glsl"
 #include "cavity.glsl"
 
@@ -21,7 +21,7 @@ void main() {
     uint tw = e_twin(e);
     if (tw != GDMR_NONE && tw < e) continue;
     dvec2 a = P(e_org(e)), b = P(e_dst(e));
-    bool hit = encroaches(a, b, P(e_apex(e))) || (tw != GDMR_NONE && encroaches(a, b, P(e_apex(tw))));
+    bool hit = encroaches(a, b, P(e_apex(e)), pc.lens) || (tw != GDMR_NONE && encroaches(a, b, P(e_apex(tw)), pc.lens));
     if (hit) emit_split(e);
   }
 }

@@ -55,6 +55,7 @@ void main() {
     stat_set(GDMR_STAT_CANDIDATES, cands);
     if (stat_get(GDMR_STAT_SEGMENT_PHASE) == 0u) {
       stat_set(GDMR_STAT_POOR, counter(GDMR_CNT_POOR));
+      stat_set(GDMR_STAT_POOR_AREA, counter(GDMR_CNT_POOR_AREA));
       stat_set(GDMR_STAT_EXEMPT, counter(GDMR_CNT_EXEMPT));
       stat_set(GDMR_STAT_REJECTED, counter(GDMR_CNT_REJECTED));
       stat_set(GDMR_STAT_WORST_RATIO, counter(GDMR_CNT_WORST_RATIO));

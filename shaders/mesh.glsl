@@ -7,11 +7,13 @@
 
 #include "layout.h"
 
-/* The one push-constant block of every pass (64 bytes); mirrored by struct PassParams in
- * src/engine/backends/vulkan/vk_passes.h. */
+/* The one push-constant block of every pass (80 bytes); mirrored by struct PassParams in
+ * src/engine/backends/vulkan/vk_backend.cpp and src/engine/backends/cuda/cuda_pass.h. */
 layout(push_constant) uniform PassParams {
   uint64_t table;        /* address of the buffer table */
   double ratio_bound2;   /* squared radius-edge bound (1 / (4 sin^2 theta)); +inf when no angle bound */
+  double off_constant;   /* steiner_point's off (rules_math.h): 0.475 cot(theta / 2), 0: circumcentres */
+  double lens;           /* encroaches' lens: cos^2(2 theta), 0: diametral circles */
   double max_area;       /* global area bound, <= 0: none */
   uint n;                /* items in this dispatch */
   uint epoch;            /* increases with every pass that stamps buffers */

@@ -5,7 +5,6 @@ bool end_flag(uint s, uint v, uint bit_a, uint bit_b) {
   return (g_segments.v[3u * s] == v && (f & bit_a) != 0u) || (g_segments.v[3u * s + 1u] == v && (f & bit_b) != 0u);
 }
 bool small_end(uint s, uint v) { return end_flag(s, v, GDMR_SEG_SMALL_A, GDMR_SEG_SMALL_B); }
-bool shared_end(uint s, uint v) { return end_flag(s, v, GDMR_SEG_SHARED_A, GDMR_SEG_SHARED_B); }
 
 /* 2^round(log2 x) without transcendentals (GLSL has none for doubles): x = m 2^e with m in [0.5, 1). */
 double pow2_nearest(double x) {
@@ -14,16 +13,31 @@ double pow2_nearest(double x) {
   return ldexp(1.0LF, m >= 0.70710678118654752LF ? e : e - 1);
 }
 
-dvec2 split_point(uint a, uint b, uint s) {
+/* refine/segment_rules.h acute_ends: does subsegment e meet another subsegment at its org / dst inside one of its
+ * triangles (Triangle's "acute" end)? */
+void acute_ends(uint e, out bool at_a, out bool at_b) {
+  uint t = e_tri(e), i = e_idx(e);
+  at_a = g_tri_seg.v[3u * t + (i + 2u) % 3u] != GDMR_NONE;
+  at_b = g_tri_seg.v[3u * t + (i + 1u) % 3u] != GDMR_NONE;
+  uint tw = e_twin(e);
+  if (tw == GDMR_NONE) return;
+  uint u = e_tri(tw), j = e_idx(tw);
+  at_a = at_a || g_tri_seg.v[3u * u + (j + 1u) % 3u] != GDMR_NONE;
+  at_b = at_b || g_tri_seg.v[3u * u + (j + 2u) % 3u] != GDMR_NONE;
+}
+
+/* Split point of subsegment edge e: a concentric shell from its acute end (dst when both), else the midpoint. */
+dvec2 split_point(uint e) {
+  uint a = e_org(e), b = e_dst(e);
   dvec2 pa = P(a), pb = P(b);
   if ((pc.flags & GDMR_PF_SHELLS) != 0u) {
-    bool sa = g_vert_kind.v[a] == GDMR_VERT_INPUT && shared_end(s, a);
-    bool sb = g_vert_kind.v[b] == GDMR_VERT_INPUT && shared_end(s, b);
-    if (sa != sb) {
-      dvec2 from = sa ? pa : pb, to = sa ? pb : pa;
+    bool sa, sb;
+    acute_ends(e, sa, sb);
+    if (sa || sb) {
+      dvec2 from = sb ? pb : pa, to = sb ? pa : pb;
       double len = sqrt(dist2(from, to));
       double d = pow2_nearest(0.5LF * len);
-      precise dvec2 r = from + (to - from) * (d / len);  /* precise: no fma, as on the host (geometry.glsl) */
+      precise dvec2 r = from + (to - from) * (d / len);  /* precise: no fma, as on the host (rules_math.h) */
       return r;
     }
   }

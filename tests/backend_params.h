@@ -106,13 +106,15 @@ inline RefineReport refine_on(const std::string& backend_name, Mesh& mesh, const
 }
 
 // What a converged refinement must satisfy, for the checker: the input's segments and holes respected, the area of
-// the domain kept, Delaunay (conforming too: at convergence no subsegment is encroached, so every one of them is
-// locally Delaunay), and the angle and area bounds asked for (small-input-angle exemptions allowed, counted).
+// the domain kept, Delaunay, and the angle and area bounds asked for (small-input-angle exemptions allowed,
+// counted). Conforming Delaunay too where encroachment is by diametral circles: at convergence no subsegment is
+// encroached, so every one of them is locally Delaunay. With -q's diametral lenses a vertex may sit inside a
+// subsegment's circle but outside its lens, so the mesh is constrained Delaunay, as Triangle's is.
 inline CheckOptions converged_checks(const Pslg& pslg, const InitialTriangulation& init, const RefineOptions& opt) {
   CheckOptions c;
   c.pslg = &pslg;
   c.delaunay = true;
-  c.conforming = opt.no_boundary_steiner == 0;
+  c.conforming = opt.no_boundary_steiner == 0 && !(opt.quality && opt.diametral_lenses);
   c.expected_area = init.domain_area;
   if (opt.quality) c.min_angle_deg = opt.min_angle_deg;
   c.small_angle_deg = opt.shell_angle_deg;

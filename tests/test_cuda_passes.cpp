@@ -189,7 +189,7 @@ TEST_P(CudaRefine, ConvergesLikeTheReference) {
   CheckOptions chk;
   chk.pslg = &pslg;
   chk.delaunay = true;
-  chk.conforming = true;
+  chk.conforming = !(opt.quality && opt.diametral_lenses);  // lenses: constrained Delaunay only
   chk.expected_area = init.domain_area;
   chk.min_angle_deg = opt.min_angle_deg;
   chk.small_angle_deg = opt.shell_angle_deg;

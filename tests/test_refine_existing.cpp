@@ -79,7 +79,7 @@ ExistingMeshFiles key_1_files(const TempDir& dir, bool with_area) {
 CheckOptions converged(const ExistingMesh& em, double input_area, const RefineOptions& opt) {
   CheckOptions c;
   c.pslg = &em.pslg;
-  c.conforming = true;
+  c.conforming = !(opt.quality && opt.diametral_lenses);  // lenses: constrained Delaunay only
   c.expected_area = input_area;
   if (opt.quality) c.min_angle_deg = opt.min_angle_deg;
   c.max_area = opt.max_area;

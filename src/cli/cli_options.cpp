@@ -262,6 +262,12 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
       } else if (name == "no-shells") {
         no_value();
         o.concentric_shells = false;
+      } else if (name == "circumcentres" || name == "circumcenters") {
+        no_value();
+        o.off_centres = false;
+      } else if (name == "diametral-circles") {
+        no_value();
+        o.diametral_lenses = false;
       } else if (name == "mean-quality") {
         const std::string v = needs_value();
         o.mean_quality = to_double(v, "--mean-quality");
@@ -353,6 +359,8 @@ Long options:
   --stats FILE.json   counts, quality, timings and the per-iteration trace as JSON
   --check             check the mesh (Delaunay, conformity, requested bounds); exit 3 if it fails
   --no-shells         split segments at midpoints only (no concentric shells at small input angles)
+  --circumcentres     insert plain circumcentres of poor triangles (the seed paper's rule) instead of off-centres
+  --diametral-circles a subsegment is encroached inside its diametral circle (default with -q: its diametral lens)
   --mis host|device   independent sets: greedy on the host (the paper's, default) or claim passes on the device
   --loop resident|passes  with --mis device on a GPU backend: whole iterations recorded on the GPU, the host
                       reading one small state block per batch (resident, default), or the host driving each pass

@@ -51,6 +51,8 @@ struct CliOptions {
   std::string vtu, svg, png, stats;
   std::string msh, msh22;         // --msh FILE (gmsh MSH 4.1), --msh22 FILE (MSH 2.2)
   bool concentric_shells = true;  // --no-shells clears it
+  bool off_centres = true;        // --circumcentres clears it
+  bool diametral_lenses = true;   // --diametral-circles clears it (and -D)
   bool device_mis = false;        // --mis device
   bool resident = true;           // --loop resident|passes (with --mis device)
   uint32_t resident_batch = 8;    // --batch N

@@ -93,6 +93,8 @@ RefineOptions refine_options(const CliOptions& o) {
   r.max_area = o.max_area;
   r.regional_areas = o.regional_areas;
   r.concentric_shells = o.concentric_shells;
+  r.off_centres = o.off_centres;
+  r.diametral_lenses = o.diametral_lenses && !o.conforming;  // -D: every diametral circle empty
   r.device_mis = o.device_mis;
   r.resident = o.resident;
   r.resident_batch = o.resident_batch;
@@ -123,6 +125,7 @@ std::string describe_stop(const RefineReport& r, const RefineOptions& ro, bool& 
     case StopReason::kAborted:
       return iters + ", aborted: " + r.stop_message;
     case StopReason::kResourceLimit:
+    case StopReason::kNotConverging:
       return iters + ", STOPPED EARLY: " + r.stop_message + "; " +
              plural(r.final.poor, "poor triangle remains", "poor triangles remain");
   }

@@ -88,6 +88,10 @@ Keywords parse_keywords(const char* fn, const py::kwargs& kw, bool run_keywords)
       o.convex_hull = keyword<bool>(fn, key, value, "True or False");
     } else if (key == "shells") {
       o.concentric_shells = keyword<bool>(fn, key, value, "True or False");
+    } else if (key == "off_centres") {
+      o.off_centres = keyword<bool>(fn, key, value, "True or False");
+    } else if (key == "diametral_lenses") {
+      o.diametral_lenses = keyword<bool>(fn, key, value, "True or False");
     } else if (key == "no_steiner_on_segments") {
       o.no_steiner_on_segments = keyword<int>(fn, key, value, "0, 1 or 2");
     } else if (key == "max_steiner") {
@@ -169,6 +173,8 @@ Options (keywords; all optional):
   conforming=False       conforming Delaunay: every edge Delaunay (-D)
   convex_hull=False      mesh the convex hull, concavities included (-c)
   shells=True            False: split segments at midpoints only (--no-shells)
+  off_centres=True       False: plain circumcentres of poor triangles (--circumcentres)
+  diametral_lenses=True  False: encroachment by diametral circles (--diametral-circles)
   no_steiner_on_segments=0  1: no Steiner points on boundary segments (-Y); 2: on any segment (-YY)
   max_steiner=None       at most this many Steiner points (-S<n>)
   max_iterations=None    at most this many iterations (--max-iterations)

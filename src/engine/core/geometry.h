@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/pslg.h"
+#include "core/rules_math.h"  // dist2, circumcenter, steiner_point, tri_shape, ...: shared with GLSL and CUDA
 
 namespace gdmr {
 
@@ -12,21 +13,13 @@ inline Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
 inline Vec2 operator*(Vec2 a, double s) { return {a.x * s, a.y * s}; }
 inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
-inline double dist2(Vec2 a, Vec2 b) { return dot(a - b, a - b); }
 inline bool operator==(Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; }
 
 // Twice the signed area (positive for counter-clockwise).
 inline double area2(Vec2 a, Vec2 b, Vec2 c) { return cross(b - a, c - a); }
 
-// Circumcentre, computed relative to a for accuracy.
-inline Vec2 circumcenter(Vec2 a, Vec2 b, Vec2 c) {
-  const Vec2 ba = b - a, ca = c - a;
-  const double bl = dot(ba, ba), cl = dot(ca, ca);
-  const double d = 0.5 / cross(ba, ca);
-  return {a.x + (ca.y * bl - ba.y * cl) * d, a.y + (ba.x * cl - ca.x * bl) * d};
-}
-
-// Squared lengths of the three edges: l[i] is edge i (v[i] -> v[i+1]).
+// Squared lengths of the three edges: l[i] is edge i (v[i] -> v[i+1]); the host's richer view of rules_math.h's
+// Shape (the checker and the statistics use its angle measures), with the same arithmetic.
 struct TriangleShape {
   double l2[3];
   double area;  // positive for CCW
@@ -37,24 +30,18 @@ struct TriangleShape {
   // Radius-edge ratio squared (R / shortest edge)^2 = l0 l1 l2 / (16 A^2 s); 1/(2 sin theta_min) for the ratio
   // itself. Formed from three dimensionless factors so it neither overflows nor underflows for coordinates far
   // from 1 (a product of three squared lengths does beyond about 1e+-51).
-  double radius_edge2() const {
-    const double a4 = 4.0 * area;
-    return (l2[0] / a4) * (l2[1] / a4) * (l2[2] / shortest2());
-  }
+  double radius_edge2() const { return gdmr::radius_edge2(rules()); }
+  Shape rules() const { return {l2[0], l2[1], l2[2], area}; }
   // Shape quality in [0, 1]: 4 sqrt(3) A / (l0^2 + l1^2 + l2^2); 1 for equilateral, 0 for degenerate.
-  double quality() const { return 6.928203230275509 * area / (l2[0] + l2[1] + l2[2]); }
+  double quality() const { return gdmr::quality(rules()); }
   // Smallest angle in degrees, from the law of sines: sin(theta_min) = 2A / (longest-adjacent product) ...
   double min_angle_deg() const;
   double max_angle_deg() const;
 };
 
 inline TriangleShape shape(Vec2 a, Vec2 b, Vec2 c) {
-  TriangleShape s;
-  s.l2[0] = dist2(a, b);
-  s.l2[1] = dist2(b, c);
-  s.l2[2] = dist2(c, a);
-  s.area = 0.5 * area2(a, b, c);
-  return s;
+  const Shape r = tri_shape(a, b, c);
+  return {{r.l0, r.l1, r.l2}, r.area};
 }
 
 // Angle at a vertex opposite edge of squared length o between edges of squared length p, q (law of cosines).

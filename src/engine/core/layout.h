@@ -128,6 +128,7 @@
 #define GDMR_CNT_QSUM_LO 10u     /* sum of quality * 2^24 over all triangles, 64-bit */
 #define GDMR_CNT_QSUM_HI 11u
 #define GDMR_CNT_MIS_WINNERS 12u /* winners appended by the device-side MIS */
+#define GDMR_CNT_POOR_AREA 13u   /* poor triangles that exceed an area bound (the rest are poor by angle alone) */
 #define GDMR_NUM_COUNTERS 16u
 #define GDMR_QUALITY_SCALE 16777216.0 /* 2^24: fixed point for the deterministic quality sum */
 
@@ -183,7 +184,8 @@
 #define GDMR_STAT_QSUM_LO 9u
 #define GDMR_STAT_QSUM_HI 10u
 #define GDMR_STAT_ROUNDS 11u      /* flip rounds that found a flippable edge */
-#define GDMR_STAT_WORDS 12u
+#define GDMR_STAT_POOR_AREA 12u
+#define GDMR_STAT_WORDS 13u
 #define GDMR_LOOP_WORDS(batch) (GDMR_LOOP_STATS + GDMR_STAT_WORDS * ((batch) + 1u))
 /* Why a batch stopped early. */
 #define GDMR_HALT_NONE 0u

@@ -141,6 +141,7 @@ void write_stats_json(const std::string& path, const Mesh& m, const RefineReport
   j.begin("options");
   j.boolean("quality", o.quality).real("min_angle_deg", o.min_angle_deg).real("max_area", o.max_area);
   j.boolean("regional_areas", o.regional_areas).boolean("concentric_shells", o.concentric_shells);
+  j.boolean("off_centres", o.off_centres).boolean("diametral_lenses", o.diametral_lenses);
   j.real("shell_angle_deg", o.shell_angle_deg).integer("no_boundary_steiner", o.no_boundary_steiner);
   j.integer("max_steiner", o.max_steiner).integer("max_iterations", o.max_iterations);
   j.real("mean_quality_stop", o.mean_quality_stop);
@@ -181,7 +182,8 @@ void write_stats_json(const std::string& path, const Mesh& m, const RefineReport
     j.begin();
     j.integer("iteration", it.iteration).boolean("segment_phase", it.segment_phase);
     j.integer("candidates", it.candidates).integer("winners", it.winners).integer("flips", it.flips);
-    j.integer("triangles", it.triangles).integer("poor", it.poor).real("worst_ratio", it.worst_ratio);
+    j.integer("triangles", it.triangles).integer("poor", it.poor).integer("poor_area", it.poor_area);
+    j.real("worst_ratio", it.worst_ratio);
     j.real("seconds_classify", it.seconds_classify).real("seconds_select", it.seconds_select);
     j.real("seconds_insert", it.seconds_insert).real("seconds_flip", it.seconds_flip);
     j.boolean("resident", it.resident).real("seconds_resident", it.seconds_resident);

@@ -18,8 +18,9 @@ namespace gdmr {
 struct TriangleCensus {
   uint64_t triangles = 0;
   uint64_t poor = 0;          // poor and not exempt
+  uint64_t poor_area = 0;     // of them, those over an area bound (the rest are poor by their angle alone)
   uint64_t exempt = 0;        // skinny next to a small input angle: left alone on purpose
-  uint64_t rejected = 0;      // circumcentres that encroached a subsegment (turned into segment splits)
+  uint64_t rejected = 0;      // Steiner points that encroached a subsegment (turned into segment splits)
   double mean_quality = 0;    // mean of TriangleShape::quality over all triangles
   double worst_ratio = 0;     // largest radius-edge ratio among non-exempt triangles
 };

@@ -16,6 +16,7 @@ const char* to_string(StopReason r) {
     case StopReason::kIterationCap: return "iteration-cap";
     case StopReason::kAborted: return "aborted";
     case StopReason::kResourceLimit: return "resource-limit";
+    case StopReason::kNotConverging: return "not-converging";
   }
   return "unknown";
 }
@@ -57,6 +58,7 @@ Refiner::Refiner(Backend& backend, Mesh& mesh, const RefineOptions& opt)
     : backend_(backend), mesh_(mesh), opt_(opt), frame_(ScaledFrame::for_points(mesh.points)) {
   start_ = Clock::now();
   initial_vertices_ = mesh.num_vertices();
+  watch_ = ConvergenceWatch(mesh.num_triangles());
   if (!frame_.identity()) {
     input_points_.assign(mesh.points.begin(), mesh.points.begin() + mesh.num_input_vertices);
     frame_.to_frame(mesh_);
@@ -175,6 +177,7 @@ bool Refiner::iterate() {
   if (!it.segment_phase) {
     census = backend_.classify_triangles(set_);
     it.poor = census.poor;
+    it.poor_area = census.poor_area;
     it.worst_ratio = census.worst_ratio;
     if (opt_.mean_quality_stop > 0 && census.mean_quality >= opt_.mean_quality_stop) {
       it.seconds_classify = since(t0);
@@ -258,6 +261,7 @@ bool Refiner::iterate_resident(bool& ran) {
       it.flips = d.flips;
       it.triangles = d.triangles;
       it.poor = d.census.poor;
+      it.poor_area = d.census.poor_area;
       it.worst_ratio = d.census.worst_ratio;
       it.seconds_resident = each;
       record(it);
@@ -274,7 +278,7 @@ bool Refiner::iterate_resident(bool& ran) {
   if (!ran) return false;
   record_batch();
   switch (b.halt) {
-    case ResidentBatch::Halt::kNone: return true;
+    case ResidentBatch::Halt::kNone: return !done_;  // the convergence watch may have stopped it
     case ResidentBatch::Halt::kMeanQuality: finish(StopReason::kMeanQuality, "mean quality reached the threshold"); return false;
     case ResidentBatch::Halt::kSteinerCap:
       finish(StopReason::kSteinerCap, "Steiner point cap of " + std::to_string(opt_.max_steiner) + " reached");
@@ -293,6 +297,9 @@ void Refiner::record(const IterationStats& it) {
   report_.seconds_resident += it.seconds_resident;
   ++report_.iterations;
   report_.per_iteration.push_back(it);
+  if (done_) return;
+  if (auto stop = watch_.observe({it.segment_phase, it.poor, it.poor_area, it.triangles}))
+    finish(StopReason::kNotConverging, *stop);
 }
 
 const RefineReport& Refiner::run(const Observer& observer) {

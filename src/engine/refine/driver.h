@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "refine/backend.h"
+#include "refine/convergence_watch.h"
 #include "refine/mis.h"
 #include "refine/scaled_frame.h"
 
@@ -21,6 +22,7 @@ struct IterationStats {
   uint64_t candidates = 0, winners = 0, flips = 0;
   uint64_t host_mis_winners = 0;  // with RefineOptions::compare_mis: the host greedy MIS's size on the same set
   uint64_t triangles = 0, poor = 0;
+  uint64_t poor_area = 0;  // of the poor triangles, those over an area bound
   double worst_ratio = 0;
   double seconds_classify = 0, seconds_select = 0, seconds_insert = 0, seconds_flip = 0;
   // The GPU-resident loop runs whole iterations on the device: its batch's wall time, shared evenly among the
@@ -96,6 +98,7 @@ class Refiner {
   RefineReport report_;
   bool done_ = false;
   uint32_t initial_vertices_ = 0;
+  ConvergenceWatch watch_{0};  // the non-convergence stop (refine/convergence_watch.h)
   ScaledFrame frame_;
   std::vector<Vec2> input_points_;  // the input vertices as given, restored bit for bit when a frame was used
   bool own_mesh_in_frame_ = false;  // mesh_ still holds frame coordinates

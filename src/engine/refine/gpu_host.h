@@ -18,6 +18,7 @@
 #include "refine/backend.h"
 #include "refine/candidates.h"
 #include "refine/options.h"
+#include "refine/rule_params.h"
 #include "refine/sizing_field.h"
 
 namespace gdmr {
@@ -108,11 +109,16 @@ inline uint32_t gpu_pass_flags(const RefineOptions& opt) {
          (opt.no_boundary_steiner >= 2 ? GDMR_PF_NO_SEGMENT : 0u) | (opt.sizing ? GDMR_PF_SIZING : 0u);
 }
 
-// The squared radius-edge bound 1 / (4 sin^2 theta) (+inf without -q), exactly as the serial reference forms it.
-inline double gpu_ratio_bound2(const RefineOptions& opt) {
-  if (!opt.quality) return INFINITY;
-  const double s = std::sin(opt.min_angle_deg * M_PI / 180.0);
-  return 1.0 / (4.0 * s * s);
+// The rules' numbers (refine/rule_params.h, formed exactly as the serial reference forms them), the global area
+// bound and the pass flags, into either host's pass-parameter block.
+template <class Params>
+void set_rule_params(Params& p, const RefineOptions& opt) {
+  const RuleParams r = rule_params(opt);
+  p.ratio_bound2 = r.ratio_bound2;
+  p.off_constant = r.off_constant;
+  p.lens = r.lens;
+  p.max_area = opt.max_area;
+  p.flags = gpu_pass_flags(opt);
 }
 
 // The COUNTERS buffer as the passes leave it.
@@ -130,6 +136,7 @@ inline TriangleCensus census_from_counters(const GpuCounters& c, uint32_t num_tr
   TriangleCensus cs;
   cs.triangles = num_triangles;
   cs.poor = c.v[GDMR_CNT_POOR];
+  cs.poor_area = c.v[GDMR_CNT_POOR_AREA];
   cs.exempt = c.v[GDMR_CNT_EXEMPT];
   cs.rejected = c.v[GDMR_CNT_REJECTED];
   float worst;
@@ -211,6 +218,7 @@ inline DeviceIteration resident_iteration(const uint32_t* loop, uint32_t k) {
   it.flip_rounds = r[GDMR_STAT_ROUNDS];
   GpuCounters c{};
   c.v[GDMR_CNT_POOR] = r[GDMR_STAT_POOR];
+  c.v[GDMR_CNT_POOR_AREA] = r[GDMR_STAT_POOR_AREA];
   c.v[GDMR_CNT_EXEMPT] = r[GDMR_STAT_EXEMPT];
   c.v[GDMR_CNT_REJECTED] = r[GDMR_STAT_REJECTED];
   c.v[GDMR_CNT_WORST_RATIO] = r[GDMR_STAT_WORST_RATIO];

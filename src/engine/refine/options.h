@@ -14,6 +14,12 @@ struct RefineOptions {
   bool regional_areas = false;    // -a without a number: per-region bounds from the .poly
   bool concentric_shells = true;  // split at power-of-two distances from small input angles (--no-shells: midpoint)
   double shell_angle_deg = 60;    // segments meeting below this angle get concentric shells / exemption
+  // The Steiner point of a poor triangle (core/rules_math.h steiner_point): Üngör's off-centre, as Triangle 1.6
+  // (default), or the plain circumcentre (--circumcentres, the seed paper's rule).
+  bool off_centres = true;
+  // With -q, a subsegment is encroached only by a point inside its diametral lens (Shewchuk's; Triangle's default
+  // for quality meshing); false (--diametral-circles, and always with -D): inside its diametral circle.
+  bool diametral_lenses = true;
   int no_boundary_steiner = 0;    // -Y: 1 = no Steiner points on boundary segments, 2 (-YY) = on any segment
   int64_t max_steiner = -1;       // -S<n>: cap on inserted points (< 0: none)
   int64_t max_iterations = -1;    // --max-iterations (< 0: none)
@@ -39,7 +45,8 @@ struct RefineOptions {
 // Why refinement stopped. kResourceLimit: a backend pass hit a resource limit (the --gpu-memory budget, device
 // memory, the 2^30 triangles an edge reference can address); the mesh is that of the last completed iteration, and
 // RefineReport::stop_message says which limit.
-enum class StopReason { kConverged, kMeanQuality, kSteinerCap, kIterationCap, kAborted, kResourceLimit };
+// kNotConverging: refine/convergence_watch.h saw the mesh grow without the poor triangles becoming fewer.
+enum class StopReason { kConverged, kMeanQuality, kSteinerCap, kIterationCap, kAborted, kResourceLimit, kNotConverging };
 const char* to_string(StopReason r);
 
 }  // namespace gdmr

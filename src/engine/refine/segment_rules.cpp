@@ -22,9 +22,6 @@ bool end_flag(const Mesh& m, const std::vector<uint32_t>& flags, uint32_t s, uin
 bool small_end(const Mesh& m, const std::vector<uint32_t>& flags, uint32_t s, uint32_t v) {
   return end_flag(m, flags, s, v, GDMR_SEG_SMALL_A, GDMR_SEG_SMALL_B);
 }
-bool shared_end(const Mesh& m, const std::vector<uint32_t>& flags, uint32_t s, uint32_t v) {
-  return end_flag(m, flags, s, v, GDMR_SEG_SHARED_A, GDMR_SEG_SHARED_B);
-}
 
 }  // namespace
 
@@ -65,13 +62,25 @@ std::vector<uint32_t> small_angle_flags(const Mesh& m, double threshold_deg) {
   return flags;
 }
 
-Vec2 split_point(const Mesh& m, const std::vector<uint32_t>& flags, bool shells, uint32_t a, uint32_t b, uint32_t s) {
+void acute_ends(const Mesh& m, uint32_t e, bool& at_a, bool& at_b) {
+  const uint32_t t = GDMR_EDGE_TRI(e), i = GDMR_EDGE_IDX(e);
+  at_a = m.tri_seg[3 * t + (i + 2) % 3] != GDMR_NONE;  // the edge into org
+  at_b = m.tri_seg[3 * t + (i + 1) % 3] != GDMR_NONE;  // the edge out of dst
+  const uint32_t tw = m.twin(e);
+  if (tw == GDMR_NONE) return;
+  const uint32_t u = GDMR_EDGE_TRI(tw), j = GDMR_EDGE_IDX(tw);  // runs dst -> org
+  at_a = at_a || m.tri_seg[3 * u + (j + 1) % 3] != GDMR_NONE;
+  at_b = at_b || m.tri_seg[3 * u + (j + 2) % 3] != GDMR_NONE;
+}
+
+Vec2 split_point(const Mesh& m, bool shells, uint32_t e) {
+  const uint32_t a = m.org(e), b = m.dst(e);
   const Vec2 pa = m.points[a], pb = m.points[b];
   if (shells) {
-    const bool sa = m.vert_kind[a] == GDMR_VERT_INPUT && shared_end(m, flags, s, a);
-    const bool sb = m.vert_kind[b] == GDMR_VERT_INPUT && shared_end(m, flags, s, b);
-    if (sa != sb) {
-      const Vec2 from = sa ? pa : pb, to = sa ? pb : pa;
+    bool sa = false, sb = false;
+    acute_ends(m, e, sa, sb);
+    if (sa || sb) {
+      const Vec2 from = sb ? pb : pa, to = sb ? pa : pb;
       const double len = std::sqrt(dist2(from, to));
       const double d = pow2_nearest(0.5 * len);  // in [0.354, 0.707] x len
       return from + (to - from) * (d / len);

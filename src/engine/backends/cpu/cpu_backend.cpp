@@ -7,6 +7,7 @@
 #include "backends/cpu/mesh_ops.h"
 #include "core/geometry.h"
 #include "refine/backend.h"
+#include "refine/rule_params.h"
 #include "refine/segment_rules.h"
 #include "refine/sizing_field.h"
 
@@ -21,8 +22,7 @@ class CpuBackend final : public Backend {
     m_ = &mesh;
     opt_ = opt;
     flags_ = small_angle_flags(mesh, opt.shell_angle_deg);
-    const double s = std::sin(opt.min_angle_deg * M_PI / 180.0);
-    ratio_bound2_ = opt.quality ? 1.0 / (4.0 * s * s) : INFINITY;
+    rules_ = rule_params(opt);
     dirty_.clear();
   }
 
@@ -34,7 +34,8 @@ class CpuBackend final : public Backend {
         const uint32_t e = GDMR_EDGE_REF(t, i), tw = m.twin(e);
         if (m.seg(e) == GDMR_NONE || (tw != GDMR_NONE && tw < e)) continue;  // each subsegment once
         const Vec2 a = m.points[m.org(e)], b = m.points[m.dst(e)];
-        const bool hit = encroaches(a, b, m.points[m.apex(e)]) || (tw != GDMR_NONE && encroaches(a, b, m.points[m.apex(tw)]));
+        const bool hit = encroaches(a, b, m.points[m.apex(e)], rules_.lens) ||
+                         (tw != GDMR_NONE && encroaches(a, b, m.points[m.apex(tw)], rules_.lens));
         if (hit) add_split(e, out);
       }
     }
@@ -102,7 +103,7 @@ class CpuBackend final : public Backend {
     split_stamp_[e] = round_;
     const uint32_t tw = m.twin(e);
     const uint32_t a = m.org(e), b = m.dst(e), s = m.seg(e);
-    const Vec2 p = split_point(m, flags_, opt_.concentric_shells, a, b, s);
+    const Vec2 p = split_point(m, opt_.concentric_shells, e);
     if (p == m.points[a] || p == m.points[b]) return;  // below floating-point resolution: cannot split
     if (!split_keeps_orientation(m, e, p)) return;      // rounded too far off the edge: cannot split either
     Candidate c;
@@ -126,7 +127,7 @@ class CpuBackend final : public Backend {
       cavity_round_ = 1;
     }
     enc_.clear();
-    cavity(*m_, c.point, seeds, n, out.footprint, enc_, cavity_stamp_, cavity_round_);
+    cavity(*m_, c.point, seeds, n, out.footprint, enc_, cavity_stamp_, cavity_round_, rules_.lens);
     c.fp_count = static_cast<uint32_t>(out.footprint.size()) - c.fp_begin;
     c.new_triangles = c.loc == GDMR_LOC_ON_EDGE && m_->twin(c.where) == GDMR_NONE ? 1 : 2;
     out.cands.push_back(c);
@@ -159,7 +160,7 @@ class CpuBackend final : public Backend {
       qsum += sh.quality();
       const double re2 = sh.radius_edge2();
       const double amax = area_bound(t, a, b, c);
-      const bool bad_angle = re2 > ratio_bound2_;
+      const bool bad_angle = re2 > rules_.ratio_bound2;
       const bool bad_area = amax > 0 && sh.area > amax;
       if (!bad_angle && !bad_area) continue;
       if (!bad_area && exempt_small_angle(m, flags_, t)) {
@@ -167,18 +168,19 @@ class CpuBackend final : public Backend {
         continue;
       }
       ++cs.poor;
+      if (bad_area) ++cs.poor_area;
       cs.worst_ratio = std::max(cs.worst_ratio, std::sqrt(re2));
-      if (!out || below_resolution(a, b, c, sh.shortest2())) continue;
+      if (!out || below_resolution(a, b, c, sh.rules())) continue;
       Candidate k;
       k.kind = GDMR_CAND_CIRCUMCENTER;
-      k.point = circumcenter(a, b, c);
+      k.point = steiner_point(a, b, c, rules_.off_constant);
       k.source = t;
-      k.priority = std::max(bad_angle ? re2 / ratio_bound2_ : 0.0, bad_area ? sh.area / amax : 0.0);
+      k.priority = std::max(bad_angle ? re2 / rules_.ratio_bound2 : 0.0, bad_area ? sh.area / amax : 0.0);
       const Location loc = locate_from(m, t, k.point);
       uint32_t seeds[2];
       int ns = 1;
       switch (loc.kind) {
-        case Location::kBlocked:  // the circumcentre lies beyond a subsegment: split that instead
+        case Location::kBlocked:  // the point lies beyond a subsegment: split that instead
           ++cs.rejected;
           add_split(loc.where, *out);
           continue;
@@ -204,7 +206,7 @@ class CpuBackend final : public Backend {
       k.where = loc.where;
       const size_t mark = out->footprint.size();
       push_footprint(k, seeds, ns, *out);
-      // A circumcentre that encroaches a splittable subsegment is rejected; the subsegment is split instead.
+      // A Steiner point that encroaches a splittable subsegment is rejected; the subsegment is split instead.
       uint32_t split = GDMR_NONE;
       for (uint32_t e : enc_)
         if (splittable(e)) {
@@ -225,7 +227,7 @@ class CpuBackend final : public Backend {
   Mesh* m_ = nullptr;
   RefineOptions opt_;
   std::vector<uint32_t> flags_;
-  double ratio_bound2_ = INFINITY;
+  RuleParams rules_;
   std::vector<uint32_t> dirty_;
   std::vector<uint32_t> split_stamp_, cavity_stamp_, enc_;  // per edge slot / per triangle round stamps
   uint32_t round_ = 0, cavity_round_ = 0;

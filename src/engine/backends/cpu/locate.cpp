@@ -5,8 +5,6 @@
 
 namespace gdmr {
 
-bool encroaches(Vec2 a, Vec2 b, Vec2 p) { return dot(a - p, b - p) < 0; }
-
 Location locate_from(const Mesh& m, uint32_t start, Vec2 p) {
   const Vec2 q = (m.points[m.v(start, 0)] + m.points[m.v(start, 1)] + m.points[m.v(start, 2)]) * (1.0 / 3.0);
   uint32_t t = start;
@@ -42,7 +40,7 @@ Location locate_from(const Mesh& m, uint32_t start, Vec2 p) {
 }
 
 void cavity(const Mesh& m, Vec2 p, const uint32_t* seeds, int num_seeds, std::vector<uint32_t>& out,
-            std::vector<uint32_t>& encroached, std::vector<uint32_t>& stamp, uint32_t round) {
+            std::vector<uint32_t>& encroached, std::vector<uint32_t>& stamp, uint32_t round, double lens) {
   const size_t begin = out.size();
   for (int s = 0; s < num_seeds; ++s) {
     if (stamp[seeds[s]] == round) continue;
@@ -54,7 +52,7 @@ void cavity(const Mesh& m, Vec2 p, const uint32_t* seeds, int num_seeds, std::ve
     for (uint32_t i = 0; i < 3; ++i) {
       const uint32_t e = GDMR_EDGE_REF(t, i);
       if (m.seg(e) != GDMR_NONE) {
-        if (encroaches(m.points[m.org(e)], m.points[m.dst(e)], p)) encroached.push_back(e);
+        if (encroaches(m.points[m.org(e)], m.points[m.dst(e)], p, lens)) encroached.push_back(e);
         continue;
       }
       const uint32_t tw = m.twin(e);

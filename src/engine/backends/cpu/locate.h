@@ -17,13 +17,10 @@ struct Location {
 Location locate_from(const Mesh& m, uint32_t start, Vec2 p);
 
 // The Bowyer-Watson cavity of p: triangles whose circumcircle strictly contains p, grown from `seeds` without
-// crossing subsegments, appended to `out`. Subsegments on the cavity's boundary whose diametral circle strictly
-// contains p (p encroaches them) are appended to `encroached` as edge references. `stamp`/`round` mark visited
-// triangles.
+// crossing subsegments, appended to `out`. Subsegments on the cavity's boundary that p encroaches upon
+// (rules_math.h encroaches with `lens`) are appended to `encroached` as edge references. `stamp`/`round` mark
+// visited triangles.
 void cavity(const Mesh& m, Vec2 p, const uint32_t* seeds, int num_seeds, std::vector<uint32_t>& out,
-            std::vector<uint32_t>& encroached, std::vector<uint32_t>& stamp, uint32_t round);
-
-// Is p strictly inside the diametral circle of the subsegment (a, b)?
-bool encroaches(Vec2 a, Vec2 b, Vec2 p);
+            std::vector<uint32_t>& encroached, std::vector<uint32_t>& stamp, uint32_t round, double lens);
 
 }  // namespace gdmr

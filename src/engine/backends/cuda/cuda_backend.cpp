@@ -122,10 +122,8 @@ class CudaBackend final : public CudaBackendApi {
     claims_dirty_ = false;  // CudaBuffer zero-fills: mis_claim and win_at start clean
     growth_ = ResidentGrowth{};
     params_ = PassParams{};
-    params_.ratio_bound2 = gpu_ratio_bound2(opt);
-    params_.max_area = opt.max_area;
+    set_rule_params(params_, opt);
     params_.num_segments = ns_;
-    params_.flags = gpu_pass_flags(opt);
   }
 
   // The Backend passes, each inside step() so that any CUDA error names the pass and its kernels.

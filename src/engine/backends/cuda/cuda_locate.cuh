@@ -87,7 +87,7 @@ struct Cavity {
       for (u32 i = 0u; i < 3u; ++i) {
         const u32 e = GDMR_EDGE_REF(t, i);
         if (m.e_seg(e) != GDMR_NONE) {
-          if (encroached == GDMR_NONE && splittable(m, e) && encroaches(m.P(m.e_org(e)), m.P(m.e_dst(e)), p))
+          if (encroached == GDMR_NONE && splittable(m, e) && encroaches(m.P(m.e_org(e)), m.P(m.e_dst(e)), p, m.pc.lens))
             encroached = e;
           continue;
         }
@@ -147,7 +147,7 @@ __device__ inline void emit_split(const DeviceMesh& m, Cavity& cav, u32 e) {
   const u32 key = m.e_canon(e);
   if (atomicExch(&m.edge_claim[key], m.pc.epoch) == m.pc.epoch) return;
   const u32 a = m.e_org(key), b = m.e_dst(key), s = m.e_seg(key);
-  const double2 p = split_point(m, a, b, s);
+  const double2 p = split_point(m, key);
   if (same_point(p, m.P(a)) || same_point(p, m.P(b))) return;  // below floating-point resolution
   if (!split_keeps_orientation(m, key, p)) return;                // rounded too far off the edge
   const u32 tw = m.e_twin(key);

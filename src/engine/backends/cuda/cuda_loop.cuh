@@ -60,6 +60,7 @@ __device__ inline void loop_plan(const DeviceMesh& m, u32 step) {
     stat(m, GDMR_STAT_CANDIDATES) = cands;
     if (stat(m, GDMR_STAT_SEGMENT_PHASE) == 0u) {
       stat(m, GDMR_STAT_POOR) = cnt[GDMR_CNT_POOR];
+      stat(m, GDMR_STAT_POOR_AREA) = cnt[GDMR_CNT_POOR_AREA];
       stat(m, GDMR_STAT_EXEMPT) = cnt[GDMR_CNT_EXEMPT];
       stat(m, GDMR_STAT_REJECTED) = cnt[GDMR_CNT_REJECTED];
       stat(m, GDMR_STAT_WORST_RATIO) = cnt[GDMR_CNT_WORST_RATIO];

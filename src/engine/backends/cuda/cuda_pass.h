@@ -24,6 +24,8 @@ inline constexpr double kShellTolerance = 1e-6;
 // The scalars of a pass: the Vulkan push-constant block (PassParams in shaders/mesh.glsl) without the table address.
 struct PassParams {
   double ratio_bound2 = std::numeric_limits<double>::infinity();  // squared radius-edge bound (1 / (4 sin^2 theta)); +inf when no angle bound
+  double off_constant = 0;          // steiner_point's off (core/rules_math.h, refine/rule_params.h), 0: circumcentres
+  double lens = 0;                  // encroaches' lens, 0: diametral circles
   double max_area = -1;             // global area bound, <= 0: none
   uint32_t n = 0;                   // items in this launch
   uint32_t epoch = 0;               // increases with every pass that stamps buffers

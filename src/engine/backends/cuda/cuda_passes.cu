@@ -32,21 +32,23 @@ __global__ void __launch_bounds__(kBlock) census_kernel(const __grid_constant__ 
   // Grid-stride over whole blocks, so every thread of a warp reaches each reduction.
   for (u32 base = blockIdx.x * blockDim.x; base < m.n; base += gridDim.x * blockDim.x) {
     const u32 t = base + threadIdx.x;
-    u32 qfixed = 0u, poor = 0u, exempt = 0u;
+    u32 qfixed = 0u, poor = 0u, exempt = 0u, poor_area = 0u;
     if (t < m.n) {
       const TriStatus s = triangle_status(m, t);
       qfixed = static_cast<u32>(fmax(quality(s.sh), 0.0) * GDMR_QUALITY_SCALE);
       if (s.status == kTriPoor) {
         poor = 1u;
+        poor_area = s.bad_area ? 1u : 0u;
         atomicMax(&m.counters[GDMR_CNT_WORST_RATIO], __float_as_uint(static_cast<float>(sqrt(s.re2))));
       }
       if (s.status == kTriExempt) exempt = 1u;
     }
-    const u32 qsum = warp_sum(qfixed), npoor = warp_sum(poor), nexempt = warp_sum(exempt);
+    const u32 qsum = warp_sum(qfixed), npoor = warp_sum(poor), nexempt = warp_sum(exempt), narea = warp_sum(poor_area);
     if ((threadIdx.x & 31u) == 0u) {
       atomicAdd(&m.counters64[GDMR_CNT_QSUM_LO / 2u], static_cast<u64>(qsum));
       if (npoor != 0u) atomicAdd(&m.counters[GDMR_CNT_POOR], npoor);
       if (nexempt != 0u) atomicAdd(&m.counters[GDMR_CNT_EXEMPT], nexempt);
+      if (narea != 0u) atomicAdd(&m.counters[GDMR_CNT_POOR_AREA], narea);
     }
   }
 }
@@ -61,19 +63,20 @@ __device__ void classify_segments_item(const DeviceMesh& m, const u32 t) {
     const u32 tw = m.e_twin(e);
     if (tw != GDMR_NONE && tw < e) continue;
     const double2 a = m.P(m.e_org(e)), b = m.P(m.e_dst(e));
-    const bool hit = encroaches(a, b, m.P(m.e_apex(e))) || (tw != GDMR_NONE && encroaches(a, b, m.P(m.e_apex(tw))));
+    const bool hit =
+        encroaches(a, b, m.P(m.e_apex(e)), m.pc.lens) || (tw != GDMR_NONE && encroaches(a, b, m.P(m.e_apex(tw)), m.pc.lens));
     if (hit) emit_split(m, cav, e);
   }
 }
 
-// classify_triangles.comp: a candidate for every poor triangle, its circumcentre located by a walk, with its
-// cavity as footprint; or, when the circumcentre lies beyond or on a subsegment, or encroaches one, that
-// subsegment's split instead. One thread per triangle.
+// classify_triangles.comp: a candidate for every poor triangle, its Steiner point (steiner_point: off-centre or
+// circumcentre) located by a walk, with its cavity as footprint; or, when the point lies beyond or on a
+// subsegment, or encroaches one, that subsegment's split instead. One thread per triangle.
 __device__ void classify_triangles_item(const DeviceMesh& m, const u32 t) {
   const TriStatus s = triangle_status(m, t);
   if (s.status != kTriPoor) return;
   if (below_resolution(m.P(m.tv(t, 0u)), m.P(m.tv(t, 1u)), m.P(m.tv(t, 2u)), s.sh)) return;
-  const double2 cc = circumcenter(m.P(m.tv(t, 0u)), m.P(m.tv(t, 1u)), m.P(m.tv(t, 2u)));
+  const double2 cc = steiner_point(m.P(m.tv(t, 0u)), m.P(m.tv(t, 1u)), m.P(m.tv(t, 2u)), m.pc.off_constant);
   const double priority =
       fmax(s.bad_angle ? s.re2 / m.pc.ratio_bound2 : 0.0, s.bad_area ? s.sh.area / s.amax : 0.0);
   u32 where = GDMR_NONE;

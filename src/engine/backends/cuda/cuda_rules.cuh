@@ -14,9 +14,6 @@ __device__ inline bool end_flag(const DeviceMesh& m, u32 s, u32 v, u32 bit_a, u3
 __device__ inline bool small_end(const DeviceMesh& m, u32 s, u32 v) {
   return end_flag(m, s, v, GDMR_SEG_SMALL_A, GDMR_SEG_SMALL_B);
 }
-__device__ inline bool shared_end(const DeviceMesh& m, u32 s, u32 v) {
-  return end_flag(m, s, v, GDMR_SEG_SHARED_A, GDMR_SEG_SHARED_B);
-}
 
 // 2^round(log2 x) from the binary exponent: x = m 2^e with m in [0.5, 1) (refine/segment_rules.cpp pow2_nearest).
 __device__ inline double pow2_nearest(double x) {
@@ -25,13 +22,28 @@ __device__ inline double pow2_nearest(double x) {
   return ldexp(1.0, m >= 0.70710678118654752 ? e : e - 1);
 }
 
-__device__ inline double2 split_point(const DeviceMesh& m, u32 a, u32 b, u32 s) {
+// refine/segment_rules.h acute_ends: does subsegment e meet another subsegment at its org / dst inside one of its
+// triangles (Triangle's "acute" end)?
+__device__ inline void acute_ends(const DeviceMesh& m, u32 e, bool& at_a, bool& at_b) {
+  const u32 t = DeviceMesh::e_tri(e), i = e & 3u;
+  at_a = m.tri_seg[3u * t + (i + 2u) % 3u] != GDMR_NONE;
+  at_b = m.tri_seg[3u * t + (i + 1u) % 3u] != GDMR_NONE;
+  const u32 tw = m.e_twin(e);
+  if (tw == GDMR_NONE) return;
+  const u32 u = DeviceMesh::e_tri(tw), j = tw & 3u;
+  at_a = at_a || m.tri_seg[3u * u + (j + 1u) % 3u] != GDMR_NONE;
+  at_b = at_b || m.tri_seg[3u * u + (j + 2u) % 3u] != GDMR_NONE;
+}
+
+// Split point of subsegment edge e: a concentric shell from its acute end (dst when both), else the midpoint.
+__device__ inline double2 split_point(const DeviceMesh& m, u32 e) {
+  const u32 a = m.e_org(e), b = m.e_dst(e);
   const double2 pa = m.P(a), pb = m.P(b);
   if ((m.pc.flags & GDMR_PF_SHELLS) != 0u) {
-    const bool sa = m.vert_kind[a] == GDMR_VERT_INPUT && shared_end(m, s, a);
-    const bool sb = m.vert_kind[b] == GDMR_VERT_INPUT && shared_end(m, s, b);
-    if (sa != sb) {
-      const double2 from = sa ? pa : pb, to = sa ? pb : pa;
+    bool sa = false, sb = false;
+    acute_ends(m, e, sa, sb);
+    if (sa || sb) {
+      const double2 from = sb ? pb : pa, to = sb ? pa : pb;
       const double len = sqrt(dist2(from, to));  // correctly rounded in CUDA, as on the host
       const double d = pow2_nearest(0.5 * len);
       const double f = d / len;
@@ -107,13 +119,6 @@ __device__ inline double area_bound(const DeviceMesh& m, u32 t, double2 a, doubl
     amax = amax > 0.0 ? fmin(amax, sz) : sz;
   }
   return amax;
-}
-
-// A poor triangle too small for its coordinates gets no candidate: below_resolution in refine/segment_rules.h.
-__device__ inline bool below_resolution(double2 a, double2 b, double2 c, const Shape& sh) {
-  const double mag = fmax(fmax(fmax(fabs(a.x), fabs(a.y)), fmax(fabs(b.x), fabs(b.y))), fmax(fabs(c.x), fabs(c.y)));
-  const double limit = mag * 0x1p-44;
-  return fmin(fmin(sh.l0, sh.l1), sh.l2) < limit * limit;
 }
 
 __device__ inline TriStatus triangle_status(const DeviceMesh& m, u32 t) {

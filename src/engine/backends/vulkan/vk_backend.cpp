@@ -21,12 +21,12 @@ namespace {
 // The push-constant block of every pass: mirrors `PassParams` in shaders/mesh.glsl.
 struct PassParams {
   uint64_t table = 0;
-  double ratio_bound2 = INFINITY;
+  double ratio_bound2 = INFINITY, off_constant = 0, lens = 0;  // refine/rule_params.h
   double max_area = -1;
   uint32_t n = 0, epoch = 0, num_triangles = 0, num_vertices = 0, num_segments = 0, flags = 0;
   uint32_t cand_capacity = 0, fp_capacity = 0, work_capacity = 0, base = 0;
 };
-static_assert(sizeof(PassParams) == 64, "PassParams must match shaders/mesh.glsl");
+static_assert(sizeof(PassParams) == 80, "PassParams must match shaders/mesh.glsl");
 
 using Counters = GpuCounters;
 
@@ -102,10 +102,8 @@ class VulkanBackend final : public VulkanBackendApi {
     claims_dirty_ = true;  // mis_claim and win_at start undefined: the first resident batch clears them
     growth_ = ResidentGrowth{};
     params_ = PassParams{};
-    params_.ratio_bound2 = gpu_ratio_bound2(opt);
-    params_.max_area = opt.max_area;
+    set_rule_params(params_, opt);
     params_.num_segments = ns_;
-    params_.flags = gpu_pass_flags(opt);
   }
 
   // The Backend passes, each inside step() so that any Vulkan failure names the step it happened in.

@@ -1,0 +1,159 @@
+/* The pure math of the refinement rules, written once and compiled as C++ (the serial reference, the host), GLSL
+ * (the Vulkan passes, through GL_GOOGLE_include_directive) and CUDA (host and device): edge lengths and the
+ * triangle measures, the circumcentre and the off-centre, the encroachment test, the resolution limit. Buffer
+ * access, atomics and dispatch stay in each language's pass code; only these formulas are shared, so a new rule is
+ * written here once and every backend computes it operation for operation, which keeps the meshes bit-identical.
+ *
+ * Rules for this file: scalar arithmetic only (CUDA's double2 has no operators), every result through a
+ * GDMR_PRECISE variable (GLSL `precise`: SPIR-V NoContraction, so no driver fuses a multiply and an add; the host
+ * compiler and nvcc --fmad=false never fuse), constants that are not exact in single precision through the
+ * GDMR_K_* macros (a GLSL literal without LF is a float), min/max as GDMR_MIN/GDMR_MAX (the same comparison in
+ * every language). Topology never depends on these values: orientation and in-circle decisions use the exact
+ * predicates (core/predicates.h, shaders/predicates.glsl, cuda_predicates.cuh). */
+#ifndef GDMR_RULES_MATH_H
+#define GDMR_RULES_MATH_H
+
+#if defined(VULKAN) || defined(GL_SPIRV) /* GLSL, compiled by glslang for Vulkan */
+#define GDMR_FN
+#define GDMR_REAL2 dvec2
+#define GDMR_MAKE2(x, y) dvec2(x, y)
+#define GDMR_PRECISE precise
+#define GDMR_K_QUALITY 6.928203230275509LF     /* 4 sqrt(3) */
+#define GDMR_K_RESOLUTION 5.684341886080802e-14LF /* 2^-44 */
+#else
+#if defined(__CUDACC__)
+#define GDMR_FN __host__ __device__ inline
+#define GDMR_REAL2 double2
+#define GDMR_MAKE2(x, y) make_double2(x, y)
+#else
+#include "core/pslg.h"
+#define GDMR_FN inline
+#define GDMR_REAL2 ::gdmr::Vec2
+#define GDMR_MAKE2(x, y) ::gdmr::Vec2{x, y}
+#endif
+#define GDMR_PRECISE
+#define GDMR_K_QUALITY 6.928203230275509
+#define GDMR_K_RESOLUTION 0x1p-44
+#endif
+#define GDMR_MIN(a, b) ((a) < (b) ? (a) : (b))
+#define GDMR_MAX(a, b) ((a) > (b) ? (a) : (b))
+#define GDMR_ABS(a) ((a) < 0.0 ? -(a) : (a))
+
+#ifdef __cplusplus
+namespace gdmr {
+#endif
+
+/* Squared edge lengths of a triangle (l0: v0 -> v1, l1: v1 -> v2, l2: v2 -> v0) and its signed area (positive
+ * for counter-clockwise). */
+struct Shape {
+  double l0, l1, l2, area;
+};
+
+GDMR_FN double dist2(GDMR_REAL2 a, GDMR_REAL2 b) {
+  GDMR_PRECISE double dx = a.x - b.x, dy = a.y - b.y;
+  GDMR_PRECISE double r = dx * dx + dy * dy;
+  return r;
+}
+
+GDMR_FN Shape tri_shape(GDMR_REAL2 a, GDMR_REAL2 b, GDMR_REAL2 c) {
+  Shape s;
+  s.l0 = dist2(a, b);
+  s.l1 = dist2(b, c);
+  s.l2 = dist2(c, a);
+  GDMR_PRECISE double bx = b.x - a.x, by = b.y - a.y, cx = c.x - a.x, cy = c.y - a.y;
+  GDMR_PRECISE double area = 0.5 * (bx * cy - by * cx);
+  s.area = area;
+  return s;
+}
+
+GDMR_FN double shortest2(Shape s) { return GDMR_MIN(s.l0, GDMR_MIN(s.l1, s.l2)); }
+
+/* (R / shortest edge)^2 = l0 l1 l2 / (16 A^2 s), which is 1 / (4 sin^2 theta_min); formed from three
+ * dimensionless factors so it neither overflows nor underflows far from unit scale. */
+GDMR_FN double radius_edge2(Shape s) {
+  GDMR_PRECISE double a4 = 4.0 * s.area;
+  GDMR_PRECISE double r = (s.l0 / a4) * (s.l1 / a4) * (s.l2 / shortest2(s));
+  return r;
+}
+
+/* Shape quality in [0, 1]: 4 sqrt(3) A / (l0 + l1 + l2); 1 for an equilateral triangle, 0 for a degenerate one. */
+GDMR_FN double quality(Shape s) {
+  GDMR_PRECISE double r = GDMR_K_QUALITY * s.area / (s.l0 + s.l1 + s.l2);
+  return r;
+}
+
+/* Circumcentre, computed relative to a for accuracy. */
+GDMR_FN GDMR_REAL2 circumcenter(GDMR_REAL2 a, GDMR_REAL2 b, GDMR_REAL2 c) {
+  GDMR_PRECISE double bx = b.x - a.x, by = b.y - a.y, cx = c.x - a.x, cy = c.y - a.y;
+  GDMR_PRECISE double bl = bx * bx + by * by, cl = cx * cx + cy * cy;
+  GDMR_PRECISE double d = 0.5 / (bx * cy - by * cx);
+  GDMR_PRECISE double rx = a.x + (cy * bl - by * cl) * d, ry = a.y + (bx * cl - cx * bl) * d;
+  return GDMR_MAKE2(rx, ry);
+}
+
+/* The Steiner point of a poor counter-clockwise triangle (a, b, c): Üngör's off-centre, as Triangle 1.6 places it
+ * by default. On the perpendicular bisector of the shortest edge pq, on the triangle's side, lies the point o at
+ * distance off |pq| from the edge's midpoint; where o is nearer to p than the circumcentre is, o is inserted
+ * instead. With off = 0.475 cot(theta / 2) (rules_params: a little inside the point whose triangle with pq has
+ * exactly the angle bound theta), the triangle o makes with the shortest edge is good at once, so refinement
+ * grades from small features outwards instead of filling the domain with circumcentres: meshes several times
+ * smaller at 30-34 degrees, and termination at bounds where circumcentres run forever. off <= 0: the plain
+ * circumcentre (the paper's rule, --circumcentres). Ties between equal edges are broken as Triangle does
+ * (ab only when strictly shortest, then ca before bc). */
+GDMR_FN GDMR_REAL2 steiner_point(GDMR_REAL2 a, GDMR_REAL2 b, GDMR_REAL2 c, double off) {
+  GDMR_REAL2 cc = circumcenter(a, b, c);
+  if (!(off > 0.0)) return cc;
+  GDMR_PRECISE double ab = dist2(a, b), ca = dist2(c, a), bc = dist2(b, c);
+  /* p: the shortest edge's start; (ex, ey): the edge vector; sgn: +1 when the triangle lies left of p -> p + e. */
+  GDMR_REAL2 p = a;
+  GDMR_PRECISE double ex = b.x - a.x, ey = b.y - a.y;
+  double sgn = 1.0;
+  if (!(ab < ca && ab < bc)) {
+    if (ca < bc) {
+      ex = c.x - a.x;
+      ey = c.y - a.y;
+      sgn = -1.0;
+    } else {
+      p = b;
+      ex = c.x - b.x;
+      ey = c.y - b.y;
+    }
+  }
+  GDMR_PRECISE double ox = 0.5 * ex - sgn * off * ey, oy = 0.5 * ey + sgn * off * ex;
+  GDMR_PRECISE double cx = cc.x - p.x, cy = cc.y - p.y;
+  GDMR_PRECISE double od = ox * ox + oy * oy, cd = cx * cx + cy * cy;
+  if (!(od < cd)) return cc;
+  GDMR_PRECISE double rx = p.x + ox, ry = p.y + oy;
+  return GDMR_MAKE2(rx, ry);
+}
+
+/* Does p encroach upon subsegment (a, b)? Inside its diametral circle (the angle apb is obtuse) and, with lens > 0,
+ * inside its diametral lens too: the angle apb is at least 180 - 2 theta degrees, where lens = cos^2(2 theta)
+ * (Shewchuk's lenses, Triangle's test for quality meshing, which keeps the angle guarantee and splits fewer
+ * subsegments). lens = 0: the diametral circle (conforming Delaunay, -D). */
+GDMR_FN bool encroaches(GDMR_REAL2 a, GDMR_REAL2 b, GDMR_REAL2 p, double lens) {
+  GDMR_PRECISE double ux = a.x - p.x, uy = a.y - p.y, vx = b.x - p.x, vy = b.y - p.y;
+  GDMR_PRECISE double dot = ux * vx + uy * vy;
+  if (!(dot < 0.0)) return false;
+  GDMR_PRECISE double lhs = dot * dot, rhs = lens * (ux * ux + uy * uy) * (vx * vx + vy * vy);
+  return lhs >= rhs;
+}
+
+/* Is a poor triangle too small for its coordinates to be improved? Its shortest edge is below 2^-44 of the largest
+ * coordinate magnitude of its vertices (about 256 units in the last place): a Steiner point there rounds by a
+ * sizeable part of the edge, and refinement could pile up rounded points without ever making a good triangle.
+ * Such a triangle gets no candidate (it stays poor and is reported). Scale-free: the driver's scaled frame keeps
+ * it meaningful. */
+GDMR_FN bool below_resolution(GDMR_REAL2 a, GDMR_REAL2 b, GDMR_REAL2 c, Shape s) {
+  double mag = GDMR_MAX(GDMR_MAX(GDMR_MAX(GDMR_ABS(a.x), GDMR_ABS(a.y)), GDMR_MAX(GDMR_ABS(b.x), GDMR_ABS(b.y))),
+                        GDMR_MAX(GDMR_ABS(c.x), GDMR_ABS(c.y)));
+  GDMR_PRECISE double limit = mag * GDMR_K_RESOLUTION;
+  GDMR_PRECISE double limit2 = limit * limit;
+  return shortest2(s) < limit2;
+}
+
+#ifdef __cplusplus
+}  // namespace gdmr
+#endif
+
+#endif /* GDMR_RULES_MATH_H */
