@@ -3,7 +3,7 @@
 #pragma once
 #include <string>
 
-#include "refine/options.h"
+#include "core/refine_options.h"
 
 namespace gdmr::bench {
 

@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "backend_params.h"
-#include "backends/cpu/mesh_ops.h"
 #include "check/checker.h"
 #include "core/error.h"
+#include "core/mesh_ops.h"
 #include "io/poly_reader.h"
 #include "refine/driver.h"
 #include "triangulate/initial_triangulation.h"

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "api/backend_select.h"
-#include "refine/options.h"
+#include "core/refine_options.h"
 #include "triangulate/initial_triangulation.h"
 
 namespace gdmr {

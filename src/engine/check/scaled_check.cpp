@@ -1,11 +1,30 @@
 #include "check/scaled_check.h"
 
+#include <cmath>
 #include <string>
 
 #include "refine/scaled_frame.h"
 #include "refine/sizing_field.h"
 
 namespace gdmr {
+namespace {
+
+// The checker's options in the frame (refine/scaled_frame.h says which quantities carry a unit): the area bound,
+// the expected total area and the sizing field (scaled into `sizing_storage`, which must outlive the options).
+// CheckOptions::pslg is the caller's to replace by a scaled copy. Anything new with a length or area in
+// CheckOptions must be scaled here.
+void options_to_frame(const ScaledFrame& frame, CheckOptions& o, SizingGrid& sizing_storage) {
+  if (frame.identity()) return;
+  o.max_area = frame.bound_to_frame(o.max_area);
+  if (o.sizing) {
+    sizing_storage = o.sizing->scaled(std::ldexp(1.0, frame.exponent()));
+    o.sizing = &sizing_storage;
+  }
+  // A domain of 1e300 has an area of 1e600: infinite in doubles, so there is no total to compare against.
+  o.expected_area = std::isfinite(o.expected_area) ? frame.bound_to_frame(o.expected_area) : -1;
+}
+
+}  // namespace
 
 std::optional<CheckReport> check_mesh_in_frame(const Mesh& m, const CheckOptions& opt) {
   const ScaledFrame frame = ScaledFrame::for_points(m.points);
@@ -14,7 +33,7 @@ std::optional<CheckReport> check_mesh_in_frame(const Mesh& m, const CheckOptions
   frame.to_frame(scaled);
   CheckOptions o = opt;
   SizingGrid sizing;
-  frame.to_frame(o, sizing);
+  options_to_frame(frame, o, sizing);
   Pslg pslg;
   if (opt.pslg) {
     pslg = *opt.pslg;

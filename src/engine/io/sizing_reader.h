@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/mesh.h"
-#include "refine/sizing_field.h"
+#include "core/sizing_spec.h"
 
 namespace gdmr {
 

@@ -4,13 +4,13 @@
 #include <string>
 
 #include "core/mesh.h"
-#include "refine/driver.h"
-#include "refine/options.h"
+#include "core/refine_options.h"
+#include "core/refine_report.h"
 
 namespace gdmr {
 
 // Writes one JSON object:
-//   "backend", "input", "stop" (to_string(StopReason)), "stop_message", "meets_bounds" (refine/driver.h: false
+//   "backend", "input", "stop" (to_string(StopReason)), "stop_message", "meets_bounds" (core/refine_report.h: false
 //   when refinement stopped before every requested bound held), "options" {...},
 //   "counts" {vertices, triangles, steiner_points (mesh vertices beyond the input), inserted (report's count),
 //             input_vertices, input_segments, subsegments, exempt_triangles},

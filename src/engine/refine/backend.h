@@ -9,20 +9,11 @@
 #include <vector>
 
 #include "core/mesh.h"
+#include "core/refine_options.h"
+#include "core/refine_report.h"
 #include "refine/candidates.h"
-#include "refine/options.h"
 
 namespace gdmr {
-
-// What classify-triangles saw, for stop tests and progress lines.
-struct TriangleCensus {
-  uint64_t triangles = 0;
-  uint64_t poor = 0;          // poor and not exempt
-  uint64_t exempt = 0;        // skinny next to a small input angle: left alone on purpose
-  uint64_t rejected = 0;      // circumcentres that encroached a subsegment (turned into segment splits)
-  double mean_quality = 0;    // mean of TriangleShape::quality over all triangles
-  double worst_ratio = 0;     // largest radius-edge ratio among non-exempt triangles
-};
 
 // One iteration of the GPU-resident loop as the device recorded it (--mis device; layout.h GDMR_STAT_*).
 struct DeviceIteration {

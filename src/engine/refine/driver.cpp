@@ -3,22 +3,10 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "backends/cpu/mesh_ops.h"
 #include "core/error.h"
+#include "core/mesh_ops.h"
 
 namespace gdmr {
-
-const char* to_string(StopReason r) {
-  switch (r) {
-    case StopReason::kConverged: return "converged";
-    case StopReason::kMeanQuality: return "mean-quality";
-    case StopReason::kSteinerCap: return "steiner-cap";
-    case StopReason::kIterationCap: return "iteration-cap";
-    case StopReason::kAborted: return "aborted";
-    case StopReason::kResourceLimit: return "resource-limit";
-  }
-  return "unknown";
-}
 
 namespace {
 using Clock = std::chrono::steady_clock;

@@ -9,43 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "core/refine_report.h"
 #include "refine/backend.h"
 #include "refine/mis.h"
 #include "refine/scaled_frame.h"
 
 namespace gdmr {
-
-struct IterationStats {
-  uint32_t iteration = 0;
-  bool segment_phase = false;  // this iteration split encroached subsegments (else: poor triangles)
-  uint64_t candidates = 0, winners = 0, flips = 0;
-  uint64_t host_mis_winners = 0;  // with RefineOptions::compare_mis: the host greedy MIS's size on the same set
-  uint64_t triangles = 0, poor = 0;
-  double worst_ratio = 0;
-  double seconds_classify = 0, seconds_select = 0, seconds_insert = 0, seconds_flip = 0;
-  // The GPU-resident loop runs whole iterations on the device: its batch's wall time, shared evenly among the
-  // batch's iterations, is here instead of in the four phases above (--profile gives the GPU time per pass).
-  double seconds_resident = 0;
-  bool resident = false;  // this iteration ran in the GPU-resident loop
-};
-
-struct RefineReport {
-  StopReason stop = StopReason::kConverged;
-  std::string stop_message;  // human-readable, e.g. "no poor triangle left"
-  uint32_t iterations = 0;
-  uint64_t steiner_points = 0;
-  uint64_t exempt_triangles = 0;  // skinny triangles kept next to small input angles
-  TriangleCensus initial, final;
-  double seconds_classify = 0, seconds_select = 0, seconds_insert = 0, seconds_flip = 0, seconds_total = 0;
-  double seconds_resident = 0;    // iterations run in the GPU-resident loop (IterationStats::seconds_resident)
-  uint64_t resident_submits = 0;  // the resident loop's submits (host round trips): one per batch unless it halted
-  std::vector<IterationStats> per_iteration;
-};
-
-// Whether the refined mesh meets every bound asked for: refinement converged with no poor triangle left. False after
-// a cap, a resource limit, the mean-quality stop, an abort, or when -Y/-YY forbade the splits the bounds needed.
-// (Triangles exempt at small input angles do not count against it: no mesh can avoid them.)
-inline bool meets_bounds(const RefineReport& r) { return r.stop == StopReason::kConverged && r.final.poor == 0; }
 
 // Coordinates far from 1 are meshed in a frame scaled by a power of two (refine/scaled_frame.h): while the Refiner
 // works, the Mesh given to it, the backend's buffers and last_candidates() are in that frame (frame() says which;

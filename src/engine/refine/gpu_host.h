@@ -17,7 +17,7 @@
 #include "core/layout.h"
 #include "refine/backend.h"
 #include "refine/candidates.h"
-#include "refine/options.h"
+#include "core/refine_options.h"
 #include "refine/sizing_field.h"
 
 namespace gdmr {

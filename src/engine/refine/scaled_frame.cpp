@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "check/checker.h"
 #include "refine/sizing_field.h"
 
 namespace gdmr {
@@ -50,17 +49,6 @@ void ScaledFrame::to_frame(RefineOptions& o) const {
   if (identity()) return;
   o.max_area = bound_to_frame(o.max_area);
   if (o.sizing) o.sizing = std::make_shared<const SizingGrid>(o.sizing->scaled(std::ldexp(1.0, e_)));
-}
-
-void ScaledFrame::to_frame(CheckOptions& o, SizingGrid& sizing_storage) const {
-  if (identity()) return;
-  o.max_area = bound_to_frame(o.max_area);
-  if (o.sizing) {
-    sizing_storage = o.sizing->scaled(std::ldexp(1.0, e_));
-    o.sizing = &sizing_storage;
-  }
-  // A domain of 1e300 has an area of 1e600: infinite in doubles, so there is no total to compare against.
-  o.expected_area = std::isfinite(o.expected_area) ? bound_to_frame(o.expected_area) : -1;
 }
 
 }  // namespace gdmr

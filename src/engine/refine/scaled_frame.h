@@ -10,22 +10,19 @@
 // origin with small features need none: their coordinates are well inside the window, and every measure the
 // refiner takes is formed from differences of nearby points.
 //
-// This file is the one place that knows which quantities carry a unit and so must follow the points into the
-// frame: lengths (vertices, hole and region seeds, the sizing field's grid and sizes) scale by 2^e, areas (-a,
-// regional bounds, the checker's expected area) by 4^e. Anything new with a length or area in RefineOptions or
-// CheckOptions must be scaled in to_frame() below, or it is silently wrong for inputs outside the window (and only
-// for them).
+// This file knows which quantities carry a unit and so must follow the points into the frame: lengths (vertices,
+// hole and region seeds, the sizing field's grid and sizes) scale by 2^e, areas (-a, regional bounds) by 4^e.
+// Anything new with a length or area in RefineOptions must be scaled in to_frame() below, or it is silently wrong
+// for inputs outside the window (and only for them). The checker's options (its expected area too) are scaled the
+// same way in check/scaled_check.cpp, which refine/ does not see.
 #pragma once
 #include <vector>
 
 #include "core/mesh.h"
 #include "core/pslg.h"
-#include "refine/options.h"
+#include "core/refine_options.h"
 
 namespace gdmr {
-
-struct CheckOptions;
-class SizingGrid;
 
 class ScaledFrame {
  public:
@@ -56,9 +53,6 @@ class ScaledFrame {
   // The global area bound (-a) and the sizing field (replaced by a scaled copy). Regional bounds live in the mesh
   // and move with it.
   void to_frame(RefineOptions& o) const;
-  // The area bound, the expected total area and the sizing field (scaled into `sizing_storage`, which must outlive
-  // the options). CheckOptions::pslg is the caller's to replace by a scaled copy.
-  void to_frame(CheckOptions& o, SizingGrid& sizing_storage) const;
 
  private:
   explicit ScaledFrame(int e) : e_(e) {}

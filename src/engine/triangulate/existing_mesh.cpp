@@ -4,9 +4,9 @@
 #include <map>
 #include <utility>
 
-#include "backends/cpu/mesh_ops.h"
 #include "core/error.h"
 #include "core/geometry.h"
+#include "core/mesh_ops.h"
 #include "core/predicates.h"
 #include "io/area_reader.h"
 #include "io/mesh_reader.h"

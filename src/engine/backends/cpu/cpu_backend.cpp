@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "backends/cpu/locate.h"
-#include "backends/cpu/mesh_ops.h"
 #include "core/geometry.h"
+#include "core/mesh_ops.h"
 #include "refine/backend.h"
 #include "refine/segment_rules.h"
 #include "refine/sizing_field.h"

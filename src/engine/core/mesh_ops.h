@@ -1,5 +1,7 @@
 // Serial topology edits on the SoA mesh: the reference semantics of the GPU insertion and flip passes.
 // Every edit keeps the arrays dense: a split rewrites the split triangle(s) in place and appends the new ones.
+// In core/ because three layers edit host meshes with them: the serial backend, the driver (finishing flips a
+// resource limit interrupted) and -r's Lawson flips of an existing mesh (triangulate/existing_mesh.cpp).
 #pragma once
 #include <cstdint>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "backends/cpu/mesh_ops.h"
+#include "core/mesh_ops.h"
 
 #include "core/predicates.h"
 

@@ -1,4 +1,5 @@
-// What the user asked of the refinement (Triangle's switches map onto these; see docs/CLI.md).
+// What the user asked of the refinement (Triangle's switches map onto these; see docs/CLI.md). In core/ with the
+// other input types: the refiner, the backends, the API and the stats writer (io/stats_json.h) all read it.
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -35,11 +36,5 @@ struct RefineOptions {
   bool resident = true;
   uint32_t resident_batch = 8;  // --batch: iterations recorded per submit in the resident loop (>= 1)
 };
-
-// Why refinement stopped. kResourceLimit: a backend pass hit a resource limit (the --gpu-memory budget, device
-// memory, the 2^30 triangles an edge reference can address); the mesh is that of the last completed iteration, and
-// RefineReport::stop_message says which limit.
-enum class StopReason { kConverged, kMeanQuality, kSteinerCap, kIterationCap, kAborted, kResourceLimit };
-const char* to_string(StopReason r);
 
 }  // namespace gdmr
