@@ -4,7 +4,7 @@
 #pragma once
 #include <string>
 
-#include "cli_options.h"
+#include "api/cli_options.h"
 #include "triangulate/existing_mesh.h"
 #include "triangulate/initial_triangulation.h"
 

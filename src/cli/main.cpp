@@ -1,14 +1,15 @@
-// gdmr command line: see docs/CLI.md. Parsing lives in cli_options.cpp, the pipeline in run_job.cpp; this file
+// gdmr command line: see docs/CLI.md. Parsing lives in api/cli_options.cpp (shared with the viewer), the pipeline
+// in run_job.cpp; this file
 // only maps what went wrong onto the documented exit statuses, so no exception ever escapes as a crash.
 #include <iostream>
 #include <new>
 #include <string>
 #include <vector>
 
-#include "cli_options.h"
 #include "api/backend_select.h"
-#include "run_job.h"
+#include "api/cli_options.h"
 #include "core/error.h"
+#include "run_job.h"
 
 int main(int argc, char** argv) {
   using namespace gdmr;

@@ -5,7 +5,7 @@
 #pragma once
 #include <ostream>
 
-#include "cli_options.h"
+#include "api/cli_options.h"
 
 namespace gdmr {
 

@@ -38,11 +38,12 @@ add_custom_target(gdmr_viewer_shaders DEPENDS ${viewer_shader_headers})
 
 # --- the program ---------------------------------------------------------------------------------------------
 file(GLOB GDMR_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-# The viewer accepts every switch the CLI does, parsed by the CLI's own parser (one definition of the syntax).
-add_executable(gdmr-viewer ${GDMR_VIEWER_SOURCES} ${PROJECT_SOURCE_DIR}/src/cli/cli_options.cpp)
+# The viewer accepts every switch the CLI does, parsed by the API's command-line parser (api/cli_options.h, one
+# definition of the syntax for both programs).
+add_executable(gdmr-viewer ${GDMR_VIEWER_SOURCES})
 add_dependencies(gdmr-viewer gdmr_viewer_shaders)
-target_include_directories(gdmr-viewer PRIVATE ${viewer_shader_out} ${PROJECT_SOURCE_DIR}/src/cli)
-target_link_libraries(gdmr-viewer PRIVATE gdmr_vulkan gdmr_engine glfw PkgConfig::IMGUI PkgConfig::STB)
+target_include_directories(gdmr-viewer PRIVATE ${viewer_shader_out})
+target_link_libraries(gdmr-viewer PRIVATE gdmr_api gdmr_vulkan gdmr_engine glfw PkgConfig::IMGUI PkgConfig::STB)
 target_compile_definitions(gdmr-viewer PRIVATE GDMR_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
                                                GDMR_VERSION="${PROJECT_VERSION}")
 target_compile_options(gdmr-viewer PRIVATE -Wno-missing-field-initializers)

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "cli_options.h"
+#include "api/cli_options.h"
 #include "core/error.h"
 #include "gpu_device.h"
 #include "imgui_layer.h"

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "api/cli_options.h"
 #include "app.h"
-#include "cli_options.h"
 #include "core/error.h"
 #include "gpu_device.h"
 #include "viewer_args.h"

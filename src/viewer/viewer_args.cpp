@@ -2,7 +2,7 @@
 
 #include <cstdlib>
 
-#include "cli_options.h"
+#include "api/cli_options.h"
 
 namespace gdmr {
 

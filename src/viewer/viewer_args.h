@@ -1,5 +1,5 @@
 // The viewer's command line: its own options (window, screenshot mode) plus every switch of the gdmr CLI, parsed by
-// the CLI's own parser (src/cli/cli_options.h) so both programs read `-pq30a0.1 --backend cpu` the same way.
+// the CLI's own parser (api/cli_options.h, in the library) so both programs read `-pq30a0.1 --backend cpu` the same way.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -33,7 +33,7 @@ struct ViewerArgs {
   bool help = false, version = false;
 };
 
-// Throws UsageError (cli_options.h).
+// Throws UsageError (api/cli_options.h).
 ViewerArgs parse_viewer_args(const std::vector<std::string>& args);
 std::string viewer_usage_text();
 

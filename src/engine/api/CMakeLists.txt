@@ -6,6 +6,8 @@ add_library(gdmr_api STATIC ${GDMR_API_SOURCES})
 add_library(gdmr::gdmr ALIAS gdmr_api)
 set_target_properties(gdmr_api PROPERTIES EXPORT_NAME gdmr)
 target_link_libraries(gdmr_api PUBLIC gdmr_engine)
+# version_text() (cli_options.cpp), which the CLI prints.
+target_compile_definitions(gdmr_api PRIVATE GDMR_VERSION="${PROJECT_VERSION}")
 # backend_select.cpp creates the GPU backends that exist in this build; nothing in the API headers depends on them.
 if(TARGET gdmr_vulkan)
   target_link_libraries(gdmr_api PRIVATE gdmr_vulkan)

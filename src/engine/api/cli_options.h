@@ -1,6 +1,7 @@
 // The command line of `gdmr`: Triangle's switch syntax (concatenated letters, numbers glued to their letter,
 // e.g. -pq30a0.08) plus a few long options for what Triangle has no letter for. docs/CLI.md is the user-facing
-// description of every switch; this header only says what each one sets.
+// description of every switch; this header only says what each one sets. In the API (not src/cli) so that the
+// CLI, the viewer and library callers read a switch string the same way.
 #pragma once
 #include <cstdint>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "cli_options.h"
+#include "api/cli_options.h"
 
 #include <cerrno>
 #include <cmath>
