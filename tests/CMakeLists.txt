@@ -23,3 +23,6 @@ gtest_discover_tests(gdmr_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME install_and_example
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/examples ${CMAKE_COMMAND})
 set_tests_properties(install_and_example PROPERTIES TIMEOUT 180)
+
+# The include rules between the source folders (docs/ARCHITECTURE.md, Layers): a grep, no build needed.
+add_test(NAME layering COMMAND sh ${PROJECT_SOURCE_DIR}/scripts/check-layering.sh ${PROJECT_SOURCE_DIR})

@@ -139,6 +139,18 @@ class StepAndObserve(unittest.TestCase):
         self.assertEqual((s["stop"], s["iterations"], s["bounds_met"]), ("aborted", 2, False))
         self.assertTrue(m.check()["ok"])
 
+    def test_a_switch_string_means_what_the_keywords_mean(self):
+        key = gdmr.read_poly(os.path.join(ASSETS, "key.poly"))
+        by_switches = gdmr.refine(key, switches="pq30", backend="cpu")
+        by_keywords = gdmr.refine(key, min_angle=30, backend="cpu")
+        np.testing.assert_array_equal(by_switches.triangles, by_keywords.triangles)
+        # Keywords override the string whatever their order.
+        overridden = gdmr.refine(key, min_angle=30, switches="q20", backend="cpu")
+        np.testing.assert_array_equal(overridden.triangles, by_keywords.triangles)
+        with self.assertRaises(gdmr.OptionError) as e:
+            gdmr.refine(key, switches="q60")
+        self.assertEqual(str(e.exception), "-q60: the minimum angle must be at least 0 and below 60 degrees")
+
     def test_regions_set_attributes_and_area_bounds(self):
         v = [[0, 0], [1, 0], [2, 0], [2, 1], [1, 1], [0, 1]]
         s = [[0, 1], [1, 2], [2, 3], [3, 4], [4, 5], [5, 0], [1, 4]]

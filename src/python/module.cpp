@@ -68,10 +68,15 @@ T keyword(const char* fn, const std::string& key, const py::handle& value, const
 Keywords parse_keywords(const char* fn, const py::kwargs& kw, bool run_keywords) {
   Keywords k;
   MeshOptions& o = k.opt;
+  // A Triangle switch string first, so that the keywords refine it whatever order they come in.
+  if (kw.contains("switches"))
+    apply_switches(keyword<std::string>(fn, "switches", kw["switches"], "a string of Triangle switches"), o);
   for (const auto& [key_obj, value] : kw) {
     const std::string key = py::str(key_obj);
     const bool none = value.is_none();
-    if (key == "min_angle") {
+    if (key == "switches") {
+      // applied above
+    } else if (key == "min_angle") {
       o.min_angle_deg = none ? -1 : keyword<double>(fn, key, value, "a number (degrees) or None");
       if (!none && !(o.min_angle_deg >= 0 && o.min_angle_deg < 60))
         throw OptionError("min_angle " + std::string(py::str(value)) +
@@ -163,6 +168,8 @@ std::string count(size_t n, const char* one, const char* many) {
 
 const char* kOptionsDoc = R"(
 Options (keywords; all optional):
+  switches=""            Triangle's switches as the gdmr CLI reads them, e.g. "pq30a0.1" (-q -a -D -c -Y -S; the
+                         keywords below override them; file and message switches are ignored)
   min_angle=None         no angle below this many degrees (Triangle's -q; 20.7 is Ruppert's guarantee, < 60)
   max_area=None          no triangle larger than this (-a<area>)
   regional_areas=False   each region's own max_area bounds its triangles (-a)

@@ -374,4 +374,10 @@ Details: docs/CLI.md
 )";
 }
 
+CliOptions parse_triangle_switches(const std::string& switches) {
+  CliOptions o;
+  if (!switches.empty()) parse_switches(switches[0] == '-' ? switches : "-" + switches, o);
+  return o;
+}
+
 }  // namespace gdmr

@@ -87,4 +87,9 @@ std::string next_iteration_name(const std::string& base);
 std::string usage_text();
 std::string version_text();
 
+// The Triangle switches of one word, as the command line reads them: "pq30a0.1" (the leading dash optional) sets
+// the same fields of a default CliOptions that "-pq30a0.1" does. Throws UsageError. For library callers and the
+// Python module (api/mesh_options.h apply_switches), so that a switch string means one thing everywhere.
+CliOptions parse_triangle_switches(const std::string& switches);
+
 }  // namespace gdmr

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "api/cli_options.h"
+
 namespace gdmr {
 
 namespace {
@@ -30,6 +32,23 @@ void validate_options(const MeshOptions& o) {
   const auto& names = backend_names();
   if (std::find(names.begin(), names.end(), o.backend) == names.end())
     throw OptionError("unknown backend '" + o.backend + "' (choose cpu, vulkan, cuda or auto)");
+}
+
+void apply_switches(const std::string& switches, MeshOptions& o) {
+  CliOptions c;
+  try {
+    c = parse_triangle_switches(switches);
+  } catch (const UsageError& e) {
+    throw OptionError(e.what());
+  }
+  if (c.refine_mesh) throw OptionError("-r (refine an existing mesh) is the CLI's: give the mesh as the input instead");
+  if (c.quality) o.min_angle_deg = c.min_angle_deg;
+  if (c.max_area > 0) o.max_area = c.max_area;
+  if (c.regional_areas) o.regional_areas = true;
+  if (c.conforming) o.conforming = true;
+  if (c.convex_hull) o.convex_hull = true;
+  if (c.no_boundary_steiner > 0) o.no_steiner_on_segments = c.no_boundary_steiner;
+  if (c.max_steiner >= 0) o.max_steiner = c.max_steiner;
 }
 
 RefineOptions refine_options(const MeshOptions& o) {

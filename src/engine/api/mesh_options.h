@@ -49,6 +49,12 @@ struct MeshOptions {
 // -Y level 0..2, a known backend name).
 void validate_options(const MeshOptions& o);
 
+// A Triangle switch string ("pq30a0.1", the dash optional; api/cli_options.h reads it, as the CLI does) onto `o`:
+// the switches given set their fields (-q[deg] min_angle_deg, -a[area] max_area or regional_areas, -D, -c, -Y/-YY,
+// -S[n]) and leave the others as they are. Switches about files and messages (-p -z -e -n -N -E -P -A -C -Q -V)
+// mean nothing to a library call and are ignored; -r and any other mistake throw OptionError with the CLI's message.
+void apply_switches(const std::string& switches, MeshOptions& o);
+
 // The engine's views of the same request.
 RefineOptions refine_options(const MeshOptions& o);
 TriangulateOptions triangulate_options(const MeshOptions& o);

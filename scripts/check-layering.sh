@@ -1,0 +1,62 @@
+#!/bin/sh
+# The include rules of docs/ARCHITECTURE.md ("Layers: who may include whom"), checked on the sources: every
+# #include "folder/..." in a folder must name one of the folders that folder may use. Includes without a folder
+# (a file's own neighbours, generated shader headers) are not layering and are not looked at.
+# Usage: scripts/check-layering.sh [repository root]   (ctest runs it as "layering"); exit 1 on a violation.
+root=${1:-$(dirname "$0")/..}
+cd "$root" || exit 2
+status=0
+
+# rule FOLDER "ALLOWED..." ["EXEMPT FILE..."]: the files of FOLDER may include only from the ALLOWED folders
+# (prefixes such as core/ or backends/cpu/). EXEMPT files are known exceptions, each with the reason at its rule.
+rule() {
+  folder=$1 allowed=$2 exempt=$3
+  for f in $(find "$folder" -type f \( -name '*.h' -o -name '*.cpp' -o -name '*.cu' -o -name '*.cuh' \) | sort); do
+    case " $exempt " in *" $f "*) continue ;; esac
+    grep -n '^[[:space:]]*#[[:space:]]*include[[:space:]]*"[^"]*/' "$f" | while IFS= read -r line; do
+      inc=$(printf '%s\n' "$line" | sed 's/.*include[[:space:]]*"\([^"]*\)".*/\1/')
+      ok=0
+      for a in $allowed; do
+        case "$inc" in "$a"*) ok=1 ;; esac
+      done
+      if [ $ok = 0 ]; then
+        echo "$f:${line%%:*}: includes \"$inc\"; $folder may include only from: $allowed"
+        echo x >> "$tmp"
+      fi
+    done
+  done
+}
+tmp=$(mktemp)
+trap 'rm -f "$tmp"' EXIT
+
+e=src/engine
+rule $e/core "core/"
+rule $e/io "core/ io/"
+rule $e/triangulate "core/ io/ triangulate/"
+rule $e/refine "core/ refine/"
+rule $e/check "core/ refine/ check/"
+rule $e/backends/cpu "core/ refine/ backends/cpu/"
+rule $e/backends/vulkan "core/ refine/ backends/vulkan/"
+rule $e/backends/cuda "core/ refine/ backends/cuda/"
+rule $e/api "core/ io/ triangulate/ refine/ check/ backends/ api/"
+# The CLI parses arguments, prints progress and picks writers; the pipeline itself is the API's. Exempt until
+# issue 15 item 1 moves run_job's pipeline onto gdmr::Mesher: the files that still build it themselves.
+rule src/cli "api/ core/ io/ check/" "src/cli/run_job.cpp src/cli/progress.h src/cli/existing_mesh_input.h"
+# The viewer uses the engine and the API (its switches: api/cli_options.h), never the CLI program's sources.
+rule src/viewer "api/ core/ io/ triangulate/ refine/ check/ backends/vulkan/"
+rule src/python "api/ core/"
+# A bare include resolves through an include path: the viewer must not reach the CLI's sources that way either.
+for f in $(find src/viewer -type f \( -name '*.h' -o -name '*.cpp' \) | sort); do
+  for inc in $(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"/]*\)".*/\1/p' "$f"); do
+    if [ -f "src/cli/$inc" ] && [ ! -f "src/viewer/$inc" ]; then
+      echo "$f: includes \"$inc\" from src/cli; the viewer may not use the CLI's sources"
+      echo x >> "$tmp"
+    fi
+  done
+done
+
+if [ -s "$tmp" ]; then
+  echo "layering: $(wc -l < "$tmp") include(s) against the rules (docs/ARCHITECTURE.md, Layers)"
+  exit 1
+fi
+echo "layering: every include follows the rules"
