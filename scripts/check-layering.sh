@@ -5,26 +5,23 @@
 # Usage: scripts/check-layering.sh [repository root]   (ctest runs it as "layering"); exit 1 on a violation.
 root=${1:-$(dirname "$0")/..}
 cd "$root" || exit 2
-status=0
 
 # rule FOLDER "ALLOWED..." ["EXEMPT FILE..."]: the files of FOLDER may include only from the ALLOWED folders
 # (prefixes such as core/ or backends/cpu/). EXEMPT files are known exceptions, each with the reason at its rule.
 rule() {
   folder=$1 allowed=$2 exempt=$3
-  for f in $(find "$folder" -type f \( -name '*.h' -o -name '*.cpp' -o -name '*.cu' -o -name '*.cuh' \) | sort); do
-    case " $exempt " in *" $f "*) continue ;; esac
-    grep -n '^[[:space:]]*#[[:space:]]*include[[:space:]]*"[^"]*/' "$f" | while IFS= read -r line; do
-      inc=$(printf '%s\n' "$line" | sed 's/.*include[[:space:]]*"\([^"]*\)".*/\1/')
-      ok=0
-      for a in $allowed; do
-        case "$inc" in "$a"*) ok=1 ;; esac
-      done
-      if [ $ok = 0 ]; then
-        echo "$f:${line%%:*}: includes \"$inc\"; $folder may include only from: $allowed"
-        echo x >> "$tmp"
-      fi
-    done
-  done
+  find "$folder" -type f \( -name '*.h' -o -name '*.cpp' -o -name '*.cu' -o -name '*.cuh' \) | sort |
+    xargs grep -Hn '^[[:space:]]*#[[:space:]]*include[[:space:]]*"[^"]*/' |
+    awk -v folder="$folder" -v allowed="$allowed" -v exempt=" $exempt " '{
+      split($0, part, ":")
+      if (index(exempt, " " part[1] " ")) next
+      inc = $0
+      sub(/^[^"]*"/, "", inc)
+      sub(/".*$/, "", inc)
+      n = split(allowed, a, " ")
+      for (i = 1; i <= n; ++i) if (index(inc, a[i]) == 1) next
+      printf "%s:%s: includes \"%s\"; %s may include only from: %s\n", part[1], part[2], inc, folder, allowed
+    }' | tee -a "$tmp"
 }
 tmp=$(mktemp)
 trap 'rm -f "$tmp"' EXIT
@@ -49,8 +46,7 @@ rule src/python "api/ core/"
 for f in $(find src/viewer -type f \( -name '*.h' -o -name '*.cpp' \) | sort); do
   for inc in $(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"/]*\)".*/\1/p' "$f"); do
     if [ -f "src/cli/$inc" ] && [ ! -f "src/viewer/$inc" ]; then
-      echo "$f: includes \"$inc\" from src/cli; the viewer may not use the CLI's sources"
-      echo x >> "$tmp"
+      echo "$f: includes \"$inc\" from src/cli; the viewer may not use the CLI's sources" | tee -a "$tmp"
     fi
   done
 done
