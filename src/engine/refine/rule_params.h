@@ -4,7 +4,7 @@
 #pragma once
 #include <cmath>
 
-#include "refine/options.h"
+#include "core/refine_options.h"
 
 namespace gdmr {
 

@@ -1,6 +1,7 @@
 // The command line of `gdmr`: Triangle's switch syntax (concatenated letters, numbers glued to their letter,
 // e.g. -pq30a0.08) plus a few long options for what Triangle has no letter for. docs/CLI.md is the user-facing
-// description of every switch; this header only says what each one sets.
+// description of every switch; this header only says what each one sets. In the API (not src/cli) so that the
+// CLI, the viewer and library callers read a switch string the same way.
 #pragma once
 #include <cstdint>
 #include <stdexcept>
@@ -87,5 +88,10 @@ std::string next_iteration_name(const std::string& base);
 
 std::string usage_text();
 std::string version_text();
+
+// The Triangle switches of one word, as the command line reads them: "pq30a0.1" (the leading dash optional) sets
+// the same fields of a default CliOptions that "-pq30a0.1" does. Throws UsageError. For library callers and the
+// Python module (api/mesh_options.h apply_switches), so that a switch string means one thing everywhere.
+CliOptions parse_triangle_switches(const std::string& switches);
 
 }  // namespace gdmr

@@ -1,4 +1,4 @@
-#include "cli_options.h"
+#include "api/cli_options.h"
 
 #include <cerrno>
 #include <cmath>
@@ -380,6 +380,12 @@ Exit status: 0 done, 1 bad input file, 2 bad command line, 3 --check failed, 4 i
 6 stopped before meeting the bounds (no mesh written without --partial).
 Details: docs/CLI.md
 )";
+}
+
+CliOptions parse_triangle_switches(const std::string& switches) {
+  CliOptions o;
+  if (!switches.empty()) parse_switches(switches[0] == '-' ? switches : "-" + switches, o);
+  return o;
 }
 
 }  // namespace gdmr
