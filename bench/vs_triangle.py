@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Mesh size against Triangle 1.6: every shared asset at every switch string of the reference file.
 
-For each row of ../shared/data/triangle_reference.csv (asset, switches, Triangle's triangle count with and without
+For each row of bench/triangle_reference.csv (a copy of ../shared/data/triangle_reference.csv, see
+bench/TRIANGLE_REFERENCE.md) (asset, switches, Triangle's triangle count with and without
 its off-centres) this runs `gdmr SWITCHES --check --stats` on assets/ASSET.poly with a time limit and records our
 triangle count, the ratio to Triangle's, the smallest angle our checker measured (exempt triangles at small input
 angles left out, as the reference does), the number of parallel iterations and the refinement time, then writes a
@@ -71,7 +72,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--gdmr", default=os.path.join(ROOT, "build", "src", "cli", "gdmr"))
     ap.add_argument("--backend", default="cpu")
-    ap.add_argument("--reference", default=os.path.join(ROOT, "..", "shared", "data", "triangle_reference.csv"))
+    ap.add_argument("--reference", default=os.path.join(ROOT, "bench", "triangle_reference.csv"))
     ap.add_argument("--timeout", type=float, default=60)
     ap.add_argument("--extra", default="")
     ap.add_argument("--only", default="")
