@@ -162,6 +162,7 @@ TEST_P(RefineAssets, ConformingWithQuality) {
   RefineOptions opt;
   opt.quality = true;
   opt.min_angle_deg = 25;
+  opt.diametral_lenses = false;  // as -D sets it: every diametral circle empty, so converged_checks asks conforming
   refine_checked(backend(), p, topt, opt, nullptr, nullptr);
 }
 
