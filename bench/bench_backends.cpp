@@ -69,10 +69,13 @@ struct Row {
   double classify = 0, select = 0, insert = 0, flip = 0, resident = 0;  // resident: the resident loop's wall time
   uint64_t submits = 0;  // the resident loop's submits (host round trips)
   uint64_t triangles = 0, iterations = 0, device_bytes = 0, peak_rss = 0;
+  uint64_t peak_device_bytes = 0;  // the most device memory the GPU backend held at once (transient copies included)
+  double fetch = 0;                // the GPU backend's fetch of the mesh into host memory (s), in `seconds`
   uint32_t batch = 0;  // resident_batch of a device-mis row, else 0
   std::string profile;
   double tri_per_s() const { return seconds > 0 ? triangles / seconds : 0; }
   double bytes_per_triangle() const { return triangles ? static_cast<double>(device_bytes) / triangles : 0; }
+  double peak_bytes_per_triangle() const { return triangles ? static_cast<double>(peak_device_bytes) / triangles : 0; }
 };
 
 // The process's peak resident set so far, in bytes (host memory: meshes, the checker, the backends' host copies).
@@ -116,6 +119,14 @@ std::unique_ptr<Backend> make(const std::string& name, std::string& device) {
 }
 
 // "name 1.2 ms (34); ..." for either GPU backend's profile records (both have name, ms and dispatches).
+// The profile record of the fetch (host arrays + download), in seconds.
+template <class Records>
+double fetch_seconds(const Records& records) {
+  for (const auto& p : records)
+    if (p.name.rfind("host: fetch", 0) == 0) return p.ms / 1000;
+  return 0;
+}
+
 template <class Records>
 void append_profile(std::ostringstream& s, const Records& records) {
   for (const auto& p : records) {
@@ -173,10 +184,18 @@ Row run_gdmr(const std::string& name, const std::string& input, double angle, do
     row.status = to_string(rep.stop);
     row.profile = profile_of(*backend);
 #ifdef GDMR_HAVE_VULKAN
-    if (auto* v = dynamic_cast<VulkanBackendApi*>(backend.get())) row.device_bytes = v->device_bytes();
+    if (auto* v = dynamic_cast<VulkanBackendApi*>(backend.get())) {
+      row.device_bytes = v->device_bytes();
+      row.peak_device_bytes = v->peak_device_bytes();
+      row.fetch = fetch_seconds(v->profile());
+    }
 #endif
 #ifdef GDMR_HAVE_CUDA
-    if (auto* c = dynamic_cast<CudaBackendApi*>(backend.get())) row.device_bytes = c->device_bytes();
+    if (auto* c = dynamic_cast<CudaBackendApi*>(backend.get())) {
+      row.device_bytes = c->device_bytes();
+      row.peak_device_bytes = c->peak_device_bytes();
+      row.fetch = fetch_seconds(c->profile());
+    }
 #endif
   }  // the Refiner is done with init.mesh (which --check-distinct may keep)
   backend.reset();  // device memory and the backend's host staging go before the check
@@ -276,14 +295,14 @@ void append_row(const std::string& csv, const std::string& input, double angle, 
   const std::string header =
       "machine,input,angle,area,backend,device,triangles,iterations,seconds,classify,select,insert,flip,min_angle,status,"
       "mis,batch,setup,tri_per_s,device_bytes,device_bytes_per_triangle,check_seconds,peak_rss_bytes,resident,"
-      "resident_submits";
+      "resident_submits,peak_device_bytes,peak_device_bytes_per_triangle,fetch_seconds";
   std::ostringstream line;
   line << csv_field(machine) << ',' << csv_field(input) << ',' << angle << ',' << r.area << ',' << r.backend << ','
        << csv_field(r.device) << ',' << r.triangles << ',' << r.iterations << ',' << r.seconds << ',' << r.classify << ','
        << r.select << ',' << r.insert << ',' << r.flip << ',' << r.min_angle << ',' << csv_field(r.status) << ','
        << r.mis << ',' << r.batch << ',' << r.setup << ',' << sci(r.tri_per_s()) << ',' << r.device_bytes << ','
        << num(r.bytes_per_triangle(), 2) << ',' << r.check_seconds << ',' << r.peak_rss << ',' << r.resident << ','
-       << r.submits;
+       << r.submits << ',' << r.peak_device_bytes << ',' << num(r.peak_bytes_per_triangle(), 2) << ',' << r.fetch;
   append_csv(csv, header, line.str());
   std::fprintf(stderr, "[bench_backends] %s -a%g: %llu triangles, %.3f s end to end, check %.2f s, %s\n",
                r.backend.c_str(), r.area, (unsigned long long)r.triangles, r.seconds, r.check_seconds, r.status.c_str());
@@ -346,8 +365,8 @@ int main(int argc, char** argv) {
   const double domain_area = (cpu_max != UINT64_MAX || cgal_max > 0) ? domain_area_of(input) : 0;
 
   std::printf("| input | -q | -a | backend | device | triangles | iterations | end to end (s) | Mtri/s | vs cpu | min angle "
-              "| device MiB | device B/tri | check (s) | status |\n");
-  std::printf("| --- | ---: | ---: | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n");
+              "| device MiB | device B/tri | peak B/tri | fetch (s) | check (s) | status |\n");
+  std::printf("| --- | ---: | ---: | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n");
   std::vector<Row> all;
   std::vector<std::string> notes;  // printed under the table
   bool starred = false;
@@ -405,11 +424,12 @@ int main(int argc, char** argv) {
           starred = true;
         }
       }
-      std::printf("| %s | %g | %g | %s | %s | %llu | %llu | %.3f | %.2f | %s | %.2f | %s | %s | %s | %s |\n", input.c_str(),
+      std::printf("| %s | %g | %g | %s | %s | %llu | %llu | %.3f | %.2f | %s | %.2f | %s | %s | %s | %s | %s | %s |\n", input.c_str(),
                   angle, area, r.backend.c_str(), r.device.c_str(), (unsigned long long)r.triangles,
                   (unsigned long long)r.iterations, r.seconds, r.tri_per_s() / 1e6,
                   vs.c_str(), r.min_angle,
                   gpu ? num(r.device_bytes / 1048576.0, 1).c_str() : "-", gpu ? num(r.bytes_per_triangle(), 1).c_str() : "-",
+                  gpu ? num(r.peak_bytes_per_triangle(), 1).c_str() : "-", gpu ? num(r.fetch, 3).c_str() : "-",
                   r.backend == "cgal" || !check ? "-" : num(r.check_seconds, 2).c_str(), r.status.c_str());
       std::fflush(stdout);
       all.push_back(r);
@@ -426,9 +446,10 @@ int main(int argc, char** argv) {
   for (const Row& r : all) {
     if (r.backend == "cgal") continue;
     std::printf("- %s -a%g: classify %.3f, select %.3f, insert %.3f, flip %.3f, resident loop %.3f (%llu submits); "
-                "setup %.2f s; device memory %.1f MiB (%.1f B/triangle); check %.2f s; host peak RSS %.0f MiB; %s\n",
+                "setup %.2f s; device memory %.1f MiB (%.1f B/triangle, peak %.1f); fetch %.3f s; check %.2f s; host peak RSS %.0f MiB; %s\n",
                 r.backend.c_str(), r.area, r.classify, r.select, r.insert, r.flip, r.resident,
                 (unsigned long long)r.submits, r.setup, r.device_bytes / 1048576.0, r.bytes_per_triangle(),
+                r.peak_bytes_per_triangle(), r.fetch,
                 r.check_seconds, r.peak_rss / 1048576.0, r.profile.c_str());
   }
   return 0;

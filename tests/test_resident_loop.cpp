@@ -408,6 +408,19 @@ TEST_P(ResidentRuns, BuffersGrowInsideABatch) {
   expect_mode(r, true, "growth on " + GetParam());
 }
 
+// The mesh's upload and fetch through the chunked staging slots (refine/gpu_host.h; meshes of 16 MiB and more
+// take them, GDMR_STAGED_TRANSFER_MIN=0 sends this small one through them) give the same mesh.
+TEST_P(ResidentRuns, StagedTransfersKeepTheMesh) {
+  GDMR_SKIP_IF_UNAVAILABLE(GetParam());
+  const RefineOptions opt = device_mis(30, 2);
+  const Outcome& ref = reference("lake_superior_coarse_q30_a2", "lake_superior_coarse", opt);
+  ASSERT_EQ(setenv("GDMR_STAGED_TRANSFER_MIN", "0", 1), 0);
+  const Outcome r = refine(GetParam(), "lake_superior_coarse", opt);
+  unsetenv("GDMR_STAGED_TRANSFER_MIN");
+  expect_same_outcome(ref.report, r.report, "staged transfers on " + GetParam());
+  expect_same_mesh(ref.mesh, r.mesh, "staged transfers on " + GetParam());
+}
+
 // ---- 4. The observer sees every iteration of a batch ---------------------------------------------------------------
 
 TEST_P(ResidentRuns, ObserverSeesEveryResidentIteration) {

@@ -4,14 +4,23 @@
 // initial counts, and the pass scalars derived from the options.
 #pragma once
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <exception>
+#include <mutex>
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <system_error>
+#include <thread>
 #include <vector>
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 #include "core/error.h"
 #include "core/layout.h"
@@ -300,9 +309,10 @@ ResidentCapacity reserve_resident(B& b, uint32_t iterations, const ResidentGrowt
   const uint64_t nt = b.num_triangles(), nv = b.num_vertices();
   const uint64_t limit = resident_triangle_limit(b.max_dispatch_items());
   if (nt > limit) resident_too_large(nt, limit);
-  // At most ~32M triangles of headroom beyond 2x: late batches grow far slower than the last one did (H100, Lake
-  // Superior 110M: without this bound CUDA held 760 B/triangle, 79 GB).
-  const double f = std::min(growth.headroom(iterations), std::max(2.0, 1.0 + double(32u << 20) / std::max<uint64_t>(nt, 1)));
+  // At most ~8M triangles of headroom beyond 1.25x: late batches grow far slower than the last one did (H100, Lake
+  // Superior 110M: without a bound CUDA held 760 B/triangle, 79 GB), and a batch that needs more halts for it (a
+  // growth is one submit on either host: scratch buffers are not copied).
+  const double f = std::min(growth.headroom(iterations), std::max(1.25, 1.0 + double(8u << 20) / std::max<uint64_t>(nt, 1)));
   try {
     b.reserve(static_cast<uint32_t>(std::min<double>(nv * f + 1024, GDMR_NONE - 1)),
               static_cast<uint32_t>(std::min<double>(nt * f + 1024, double(limit))));
@@ -424,6 +434,193 @@ void run_resident_batches(B& b, uint32_t iterations, uint64_t room, double stop,
     growth.observe(before, b.num_triangles(), static_cast<uint32_t>(out.iterations.size() - done_before));
     if (over) return;
   }
+}
+
+}  // namespace gdmr
+
+namespace gdmr {
+
+// ---- Buffer growth, shared by both hosts ----
+
+// Whether growing buffer `b` must keep its contents. The mesh arrays must; every other growable buffer is scratch
+// at every point where the hosts grow it (candidate pools and winner records are rewritten by the pass that asked
+// for more, the stamp buffers compare with the current epoch only, so a zero-filled one reads as "never", the
+// claims are cleared before a resident batch reads them), and the work list being read (`WORK_IN`) is live only
+// while flips are pending (`work_count` > 0). A scratch buffer is reallocated fresh and zero-filled: no copy, and
+// the old one goes first, so growth never holds both.
+inline bool gpu_buffer_preserved(uint32_t b, uint32_t work_count) {
+  switch (b) {
+    case GDMR_BUF_POINTS:
+    case GDMR_BUF_VERT_KIND:
+    case GDMR_BUF_TRI_V:
+    case GDMR_BUF_TRI_N:
+    case GDMR_BUF_TRI_SEG:
+    case GDMR_BUF_TRI_REGION:
+    case GDMR_BUF_SEGMENTS:
+    case GDMR_BUF_SEG_FLAGS:
+    case GDMR_BUF_REGIONS:
+    case GDMR_BUF_SIZING:
+    case GDMR_BUF_COUNTERS:
+    case GDMR_BUF_LOOP: return true;
+    case GDMR_BUF_WORK_IN: return work_count > 0;
+    default: return false;
+  }
+}
+
+// ---- Moving the mesh between host and device at bus speed, shared by both hosts ----
+//
+// A naive fetch (std::vector::resize, then one blocking copy per array from pageable memory) spends most of its
+// time in the first touch of the fresh host pages (a page fault and the zero fill per 4 KiB, on one thread) and in
+// the driver's own bounce buffer. Here the arrays are sized on several threads at once (with transparent huge
+// pages asked for), and the copies go in chunks through a few pinned / host-visible staging slots: while the
+// device fills one slot, host threads copy the one before into place. No per-element conversion: the host arrays
+// are the device layout.
+
+// One mesh array and the device buffer it comes from or goes to.
+struct GpuArrayTransfer {
+  uint32_t buffer;
+  void* host;
+  uint64_t bytes;
+};
+
+// The per-vertex and per-triangle arrays of `m` (the ones that grow with the mesh), GDMR_BUF_* order.
+inline std::vector<GpuArrayTransfer> gpu_mesh_arrays(Mesh& m) {
+  return {{GDMR_BUF_POINTS, m.points.data(), m.points.size() * sizeof(Vec2)},
+          {GDMR_BUF_VERT_KIND, m.vert_kind.data(), m.vert_kind.size() * 4},
+          {GDMR_BUF_TRI_V, m.tri_v.data(), m.tri_v.size() * 4},
+          {GDMR_BUF_TRI_N, m.tri_n.data(), m.tri_n.size() * 4},
+          {GDMR_BUF_TRI_SEG, m.tri_seg.data(), m.tri_seg.size() * 4},
+          {GDMR_BUF_TRI_REGION, m.tri_region.data(), m.tri_region.size() * 4}};
+}
+
+// Below this many bytes a mesh moves with the plain blocking copies (setting up the slots would cost more than
+// it saves). GDMR_STAGED_TRANSFER_MIN overrides it (the tests set 0 to send small meshes through the slots).
+inline uint64_t gpu_staged_transfer_min_bytes() {
+  const char* e = std::getenv("GDMR_STAGED_TRANSFER_MIN");
+  return e && *e ? std::strtoull(e, nullptr, 10) : uint64_t(16) << 20;
+}
+
+// Host threads for the copies (memory bandwidth saturates well before every core of a big host).
+inline unsigned gpu_transfer_threads() { return std::clamp(std::thread::hardware_concurrency(), 1u, 8u); }
+
+// Calls f(i) for every i in [0, n), on up to `threads` threads (the calling one among them); rethrows the first
+// exception once all have stopped.
+template <class F>
+void gpu_parallel_for(size_t n, unsigned threads, F&& f) {
+  threads = static_cast<unsigned>(std::min<size_t>(threads, n));
+  if (threads <= 1) {
+    for (size_t i = 0; i < n; ++i) f(i);
+    return;
+  }
+  std::atomic<size_t> next{0};
+  std::exception_ptr error;
+  std::mutex m;
+  auto work = [&] {
+    for (size_t i; (i = next.fetch_add(1)) < n;) try {
+        f(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(m);
+        if (!error) error = std::current_exception();
+      }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) try {
+      pool.emplace_back(work);
+    } catch (const std::system_error&) {
+      break;  // the others do its share
+    }
+  work();
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+// memcpy of a large block on up to `threads` threads (pieces of at least 4 MiB).
+inline void gpu_parallel_memcpy(void* dst, const void* src, size_t bytes, unsigned threads) {
+  constexpr size_t kPiece = size_t(4) << 20;
+  const size_t pieces = std::max<size_t>(1, std::min<size_t>(threads, bytes / kPiece));
+  const size_t step = (bytes / pieces + 63) & ~size_t(63);
+  gpu_parallel_for(pieces, threads, [&](size_t k) {
+    const size_t begin = k * step, end = std::min(bytes, begin + step);
+    if (begin < end) std::memcpy(static_cast<char*>(dst) + begin, static_cast<const char*>(src) + begin, end - begin);
+  });
+}
+
+// A vector sized to `n` elements, its old contents dropped (the download overwrites all of it): fresh storage,
+// transparent huge pages asked for where the kernel offers them (a 2 MiB fault instead of 512 small ones), then
+// the zero fill that std::vector's resize must do.
+template <class T>
+void gpu_fresh_array(std::vector<T>& v, size_t n) {
+  std::vector<T>().swap(v);
+  v.reserve(n);
+#ifdef __linux__
+  constexpr uintptr_t kHuge = uintptr_t(2) << 20;
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(v.data()) + kHuge - 1) & ~(kHuge - 1);
+  const uintptr_t end = (reinterpret_cast<uintptr_t>(v.data()) + n * sizeof(T)) & ~(kHuge - 1);
+  if (end > begin) (void)madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#endif
+  v.resize(n);
+}
+
+// Sizes the fetch's host arrays for `nv` vertices and `nt` triangles, each array on its own thread.
+inline void gpu_size_mesh_arrays(Mesh& out, uint32_t nv, uint32_t nt, unsigned threads) {
+  const size_t n3 = 3 * size_t(nt);
+  gpu_parallel_for(6, threads, [&](size_t k) {
+    switch (k) {
+      case 0: gpu_fresh_array(out.tri_v, n3); break;
+      case 1: gpu_fresh_array(out.tri_n, n3); break;
+      case 2: gpu_fresh_array(out.tri_seg, n3); break;
+      case 3: gpu_fresh_array(out.points, nv); break;
+      case 4: gpu_fresh_array(out.tri_region, nt); break;
+      case 5: gpu_fresh_array(out.vert_kind, nv); break;
+    }
+  });
+}
+
+// The chunked, overlapped copies, for either host's staging `X`, which provides: slots() (at least 2),
+// slot_bytes(), host(slot) (its mapped / pinned memory), start_download(slot, buffer, offset, bytes) (queues a copy
+// of [offset, offset + bytes) of the device buffer into the slot), start_upload(slot, buffer, offset, bytes) (the
+// reverse, from what the host wrote into the slot) and wait(slot) (until the slot's copy is done). The chunks
+// are issued in order from the calling thread; the host-side copies of a chunk run on `threads` threads while the
+// device works on the chunks after it.
+struct GpuChunk {
+  uint32_t buffer;
+  char* host;
+  uint64_t offset, bytes;
+};
+inline std::vector<GpuChunk> gpu_chunks(std::span<const GpuArrayTransfer> arrays, uint64_t chunk) {
+  std::vector<GpuChunk> out;
+  for (const GpuArrayTransfer& a : arrays)
+    for (uint64_t off = 0; off < a.bytes; off += chunk)
+      out.push_back({a.buffer, static_cast<char*>(a.host) + off, off, std::min(chunk, a.bytes - off)});
+  return out;
+}
+template <class X>
+void gpu_download_arrays(X& x, std::span<const GpuArrayTransfer> arrays, unsigned threads) {
+  const std::vector<GpuChunk> chunks = gpu_chunks(arrays, x.slot_bytes());
+  const size_t slots = x.slots();
+  auto drain = [&](size_t j) {  // chunk j: wait for its slot and copy it into place
+    const uint32_t s = static_cast<uint32_t>(j % slots);
+    x.wait(s);
+    gpu_parallel_memcpy(chunks[j].host, x.host(s), chunks[j].bytes, threads);
+  };
+  for (size_t i = 0; i < chunks.size(); ++i) {
+    if (i >= slots) drain(i - slots);
+    x.start_download(static_cast<uint32_t>(i % slots), chunks[i].buffer, chunks[i].offset, chunks[i].bytes);
+  }
+  for (size_t j = chunks.size() > slots ? chunks.size() - slots : 0; j < chunks.size(); ++j) drain(j);
+}
+template <class X>
+void gpu_upload_arrays(X& x, std::span<const GpuArrayTransfer> arrays, unsigned threads) {
+  const std::vector<GpuChunk> chunks = gpu_chunks(arrays, x.slot_bytes());
+  const uint32_t slots = x.slots();
+  for (size_t i = 0; i < chunks.size(); ++i) {
+    const uint32_t s = static_cast<uint32_t>(i % slots);
+    if (i >= slots) x.wait(s);  // the slot's previous upload is done: it may be overwritten
+    gpu_parallel_memcpy(x.host(s), chunks[i].host, chunks[i].bytes, threads);
+    x.start_upload(s, chunks[i].buffer, chunks[i].offset, chunks[i].bytes);
+  }
+  for (size_t i = chunks.size() > slots ? chunks.size() - slots : 0; i < chunks.size(); ++i)
+    x.wait(static_cast<uint32_t>(i % slots));
 }
 
 }  // namespace gdmr

@@ -49,6 +49,64 @@ static_assert(sizeof(Vec2) == 16 && sizeof(Segment) == 12, "mesh arrays must be 
 
 using Counters = GpuCounters;
 
+// Pinned host slots for the chunked, overlapped mesh transfers (refine/gpu_host.h gpu_download_arrays /
+// gpu_upload_arrays). The copies go on the legacy default stream, so they follow every kernel launched before
+// them, and each slot's event says when its copy is done. Kept for the backend's life (pinning costs a few ms per
+// 10 MiB), reallocated only when a larger mesh wants larger slots.
+class CudaStaging {
+ public:
+  static constexpr uint32_t kSlots = 3;
+  CudaStaging() = default;
+  CudaStaging(const CudaStaging&) = delete;
+  CudaStaging& operator=(const CudaStaging&) = delete;
+  ~CudaStaging() { release(); }
+
+  // Slots for transfers of `total` bytes: an eighth of it each, 4 to 64 MiB.
+  void prepare(uint64_t total) {
+    const uint64_t want = std::clamp<uint64_t>((total / 8 + (1u << 20) - 1) & ~uint64_t((1u << 20) - 1), 4u << 20, 64u << 20);
+    if (want <= bytes_) return;
+    release();
+    for (Slot& s : slot_) {
+      GDMR_CUDA_CHECK(cudaHostAlloc(&s.host, want, cudaHostAllocDefault));
+      GDMR_CUDA_CHECK(cudaEventCreateWithFlags(&s.done, cudaEventDisableTiming));
+    }
+    bytes_ = want;
+  }
+  void bind(CudaBuffer* buffers) { buf_ = buffers; }
+
+  uint32_t slots() const { return kSlots; }
+  uint64_t slot_bytes() const { return bytes_; }
+  void* host(uint32_t s) const { return slot_[s].host; }
+  void start_download(uint32_t s, uint32_t b, uint64_t offset, uint64_t bytes) {
+    GDMR_CUDA_CHECK(cudaMemcpyAsync(slot_[s].host, static_cast<const char*>(buf_[b].data()) + offset, bytes,
+                                    cudaMemcpyDeviceToHost, 0));
+    GDMR_CUDA_CHECK(cudaEventRecord(slot_[s].done, 0));
+  }
+  void start_upload(uint32_t s, uint32_t b, uint64_t offset, uint64_t bytes) {
+    GDMR_CUDA_CHECK(cudaMemcpyAsync(static_cast<char*>(buf_[b].data()) + offset, slot_[s].host, bytes,
+                                    cudaMemcpyHostToDevice, 0));
+    GDMR_CUDA_CHECK(cudaEventRecord(slot_[s].done, 0));
+  }
+  void wait(uint32_t s) { GDMR_CUDA_CHECK(cudaEventSynchronize(slot_[s].done)); }
+
+ private:
+  struct Slot {
+    void* host = nullptr;
+    cudaEvent_t done = nullptr;
+  };
+  void release() noexcept {
+    for (Slot& s : slot_) {
+      if (s.host) (void)cudaFreeHost(s.host);
+      if (s.done) (void)cudaEventDestroy(s.done);
+      s = Slot{};
+    }
+    bytes_ = 0;
+  }
+  Slot slot_[kSlots];
+  uint64_t bytes_ = 0;
+  CudaBuffer* buf_ = nullptr;
+};
+
 [[noreturn]] void no_gpu(cudaError_t err) {
   throw std::runtime_error(std::string("CUDA backend needs an NVIDIA GPU: ") + cudaGetErrorString(err));
 }
@@ -101,12 +159,13 @@ class CudaBackend final : public CudaBackendApi {
       buf_[b] = CudaBuffer();  // free the previous mesh's buffer before allocating this one's
       buf_[b] = CudaBuffer(bytes, kGpuBuffers[b].name);  // zero-filled: stamps start at epoch 0
     }
-    buf_[GDMR_BUF_POINTS].upload(std::span<const Vec2>(mesh.points));
-    buf_[GDMR_BUF_VERT_KIND].upload(std::span<const uint32_t>(mesh.vert_kind));
-    buf_[GDMR_BUF_TRI_V].upload(std::span<const uint32_t>(mesh.tri_v));
-    buf_[GDMR_BUF_TRI_N].upload(std::span<const uint32_t>(mesh.tri_n));
-    buf_[GDMR_BUF_TRI_SEG].upload(std::span<const uint32_t>(mesh.tri_seg));
-    buf_[GDMR_BUF_TRI_REGION].upload(std::span<const uint32_t>(mesh.tri_region));
+    peak_bytes_ = device_bytes();
+    const std::vector<GpuArrayTransfer> arrays = gpu_mesh_arrays(mesh);
+    if (!transfer_staged(arrays)) {
+      for (const GpuArrayTransfer& a : arrays) buf_[a.buffer].upload_bytes(a.host, a.bytes);
+    } else {
+      gpu_upload_arrays(staging_, arrays, gpu_transfer_threads());
+    }
     if (ns_) {
       buf_[GDMR_BUF_SEGMENTS].upload(std::span<const Segment>(mesh.segments));
       const std::vector<uint32_t> flags = small_angle_flags(mesh, opt.shell_angle_deg);
@@ -247,19 +306,26 @@ class CudaBackend final : public CudaBackendApi {
     return flips;
   }
 
+  // The mesh into host memory: the arrays sized on several threads, then the chunked, overlapped copies through
+  // the pinned slots (refine/gpu_host.h); small meshes with plain copies.
   void fetch_impl(Mesh& out) {
-    out.points.resize(nv_);
-    out.vert_kind.resize(nv_);
-    out.tri_v.resize(3 * size_t(nt_));
-    out.tri_n.resize(3 * size_t(nt_));
-    out.tri_seg.resize(3 * size_t(nt_));
-    out.tri_region.resize(nt_);
-    buf_[GDMR_BUF_POINTS].download(std::span<Vec2>(out.points));
-    buf_[GDMR_BUF_VERT_KIND].download(std::span<uint32_t>(out.vert_kind));
-    buf_[GDMR_BUF_TRI_V].download(std::span<uint32_t>(out.tri_v));
-    buf_[GDMR_BUF_TRI_N].download(std::span<uint32_t>(out.tri_n));
-    buf_[GDMR_BUF_TRI_SEG].download(std::span<uint32_t>(out.tri_seg));
-    buf_[GDMR_BUF_TRI_REGION].download(std::span<uint32_t>(out.tri_region));
+    const unsigned threads = gpu_transfer_threads();
+    gpu_size_mesh_arrays(out, nv_, nt_, threads);
+    const std::vector<GpuArrayTransfer> arrays = gpu_mesh_arrays(out);
+    if (!transfer_staged(arrays)) {
+      for (const GpuArrayTransfer& a : arrays) buf_[a.buffer].download_bytes(a.host, a.bytes);
+      return;
+    }
+    gpu_download_arrays(staging_, arrays, threads);
+  }
+  // Prepares the pinned slots when `arrays` are large enough to go through them.
+  bool transfer_staged(const std::vector<GpuArrayTransfer>& arrays) {
+    uint64_t total = 0;
+    for (const GpuArrayTransfer& a : arrays) total += a.bytes;
+    if (total == 0 || total < gpu_staged_transfer_min_bytes()) return false;
+    staging_.prepare(total);
+    staging_.bind(buf_);
+    return true;
   }
 
   uint32_t num_triangles() const override { return nt_; }
@@ -286,6 +352,7 @@ class CudaBackend final : public CudaBackendApi {
     for (const auto& b : buf_) total += b.size();
     return total;
   }
+  uint64_t peak_device_bytes() const override { return std::max(peak_bytes_, device_bytes()); }
 
   PassArgs args(uint32_t n) const {
     PassArgs a;
@@ -299,11 +366,16 @@ class CudaBackend final : public CudaBackendApi {
     return a;
   }
 
-  // Grows a buffer to at least `bytes` (geometrically, so repeated growth stays amortised).
+  // Grows a buffer to at least `bytes` (geometrically, so repeated growth stays amortised). Scratch buffers
+  // (gpu_buffer_preserved) come fresh and zero-filled, the old one freed first; the mesh arrays are copied, the
+  // old and the new held together for the copy (counted in the peak).
   void ensure(uint32_t b, size_t bytes) {
     if (buf_[b].size() >= bytes) return;
     const auto t0 = std::chrono::steady_clock::now();
-    buf_[b].grow(std::max<size_t>(bytes, buf_[b].size() + buf_[b].size() / 2));
+    const bool keep = gpu_buffer_preserved(b, work_count_);
+    const size_t old = buf_[b].size();
+    buf_[b].grow(std::max<size_t>(bytes, old + old / 2), keep);
+    peak_bytes_ = std::max(peak_bytes_, device_bytes() + (keep ? old : 0));
     host_time("host: buffer growth", t0);
   }
   void reserve(uint32_t vertices, uint32_t triangles) {
@@ -430,6 +502,8 @@ class CudaBackend final : public CudaBackendApi {
   std::unique_ptr<CudaProfiler> profiler_;
   std::map<std::string, CudaPassProfile> profile_;
   CudaBuffer buf_[GDMR_NUM_BUFFERS];
+  CudaStaging staging_;     // pinned slots of the mesh transfers
+  uint64_t peak_bytes_ = 0;  // the most device memory held at once since load, transient copies included
   PassParams params_;
   uint32_t nv_ = 0, nt_ = 0, ns_ = 0, epoch_ = 0, work_count_ = 0;
   bool claims_dirty_ = false;  // mis_claim / win_at hold marks the resident loop must clear first

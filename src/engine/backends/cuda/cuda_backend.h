@@ -30,6 +30,9 @@ class CudaBackendApi : public Backend {
   virtual std::vector<CudaPassProfile> profile() const = 0;
   // Bytes of device memory held by the mesh and work buffers now.
   virtual uint64_t device_bytes() const = 0;
+  // The most device memory the backend held at once since the last load (a growing buffer's old and new block
+  // together included).
+  virtual uint64_t peak_device_bytes() const = 0;
   // The device's name as the driver reports it, e.g. "NVIDIA H100 80GB HBM3".
   virtual std::string device_name() const = 0;
 };

@@ -54,8 +54,23 @@ void CudaBuffer::release() noexcept {
   bytes_ = 0;
 }
 
-void CudaBuffer::grow(size_t bytes) {
+void CudaBuffer::grow(size_t bytes, bool keep) {
   if (bytes <= bytes_) return;
+  if (!keep) {
+    const size_t old = bytes_;
+    release();
+    try {
+      ptr_ = allocate(bytes, name_);
+      bytes_ = bytes;
+    } catch (...) {
+      ptr_ = allocate(old, name_);  // what was just freed
+      bytes_ = old;
+      fill_zero();
+      throw;
+    }
+    fill_zero();
+    return;
+  }
   void* bigger = allocate(bytes, name_);
   // The legacy default stream orders this copy after every kernel already launched on it.
   cudaError_t err = bytes_ ? cudaMemcpy(bigger, ptr_, bytes_, cudaMemcpyDeviceToDevice) : cudaSuccess;

@@ -19,9 +19,10 @@ class CudaBuffer {
 
   void* data() const { return ptr_; }
   size_t size() const { return bytes_; }
-  // Grows to exactly `bytes` when smaller, keeping the contents; throws CudaError (leaving this buffer intact)
-  // when the device is out of memory.
-  void grow(size_t bytes);
+  // Grows to exactly `bytes` when smaller, keeping the contents (keep = false: scratch, freed first and the new
+  // block zero-filled, so the old and the new are never held together); throws LimitError when the device is out
+  // of memory, leaving this buffer as it was (scratch: of its old size, zero-filled).
+  void grow(size_t bytes, bool keep = true);
   void fill_zero();
 
   void upload_bytes(const void* src, size_t bytes, size_t offset = 0);

@@ -30,6 +30,85 @@ static_assert(sizeof(PassParams) == 64, "PassParams must match shaders/mesh.glsl
 
 using Counters = GpuCounters;
 
+// Everything earlier on the queue is finished and visible before what follows, and what follows is visible to
+// everything later (the growth and transfer submits are few: a full barrier costs nothing).
+void full_barrier(VkCommandBuffer cmd) {
+  VkMemoryBarrier mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  mb.srcAccessMask = VK_ACCESS_MEMORY_WRITE_BIT;
+  mb.dstAccessMask = VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT;
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 1, &mb, 0,
+                       nullptr, 0, nullptr);
+}
+
+// Host-visible slots for the chunked, overlapped mesh transfers (refine/gpu_host.h gpu_download_arrays /
+// gpu_upload_arrays), each with its own command buffer and fence: the GPU copies one chunk while host threads copy
+// the one before into place. Kept for the backend's life, reallocated only when a larger mesh wants larger slots.
+class VkStagingSlots {
+ public:
+  static constexpr uint32_t kSlots = 3;
+  explicit VkStagingSlots(VkContext& ctx) : ctx_(ctx) {}
+
+  // Slots for transfers of `total` bytes: an eighth of it each, 4 to 64 MiB.
+  void prepare(uint64_t total) {
+    const uint64_t want = std::clamp<uint64_t>((total / 8 + (1u << 20) - 1) & ~uint64_t((1u << 20) - 1), 4u << 20, 64u << 20);
+    if (want <= bytes_) return;
+    slot_.clear();
+    bytes_ = 0;
+    for (uint32_t k = 0; k < kSlots; ++k)
+      slot_.push_back({std::make_unique<StagingBuffer>(ctx_, want), std::make_unique<CommandBuffer>(ctx_), false});
+    bytes_ = want;
+  }
+  void bind(const VkBufferBox* buffers) { buf_ = buffers; }
+
+  uint32_t slots() const { return kSlots; }
+  uint64_t slot_bytes() const { return bytes_; }
+  void* host(uint32_t s) const { return slot_[s].st->mapped(); }
+  void start_download(uint32_t s, uint32_t b, uint64_t offset, uint64_t bytes) {
+    Slot& sl = slot_[s];
+    VkCommandBuffer cmd = sl.cb->begin();
+    full_barrier(cmd);
+    const VkBufferCopy region{offset, 0, bytes};
+    vkCmdCopyBuffer(cmd, buf_[b].handle(), sl.st->handle(), 1, &region);
+    transfer_to_host_barrier(cmd);
+    sl.cb->submit();
+    sl.download = true;
+  }
+  void start_upload(uint32_t s, uint32_t b, uint64_t offset, uint64_t bytes) {
+    Slot& sl = slot_[s];
+    sl.st->flush();
+    VkCommandBuffer cmd = sl.cb->begin();
+    full_barrier(cmd);
+    const VkBufferCopy region{0, offset, bytes};
+    vkCmdCopyBuffer(cmd, sl.st->handle(), buf_[b].handle(), 1, &region);
+    full_barrier(cmd);
+    sl.cb->submit();
+    sl.download = false;
+  }
+  void wait(uint32_t s) {
+    Slot& sl = slot_[s];
+    sl.cb->wait();
+    if (sl.download) sl.st->invalidate();
+  }
+
+ private:
+  struct Slot {
+    std::unique_ptr<StagingBuffer> st;
+    std::unique_ptr<CommandBuffer> cb;
+    bool download;
+  };
+  VkContext& ctx_;
+  std::vector<Slot> slot_;
+  uint64_t bytes_ = 0;
+  const VkBufferBox* buf_ = nullptr;
+};
+
+// A grown buffer whose new block (target) still waits for its copy from the old block (keep bytes) and zero fill.
+struct PendingGrowth {
+  VkBufferBox old;
+  VkBuffer target;
+  VkDeviceSize keep;
+};
+
 class VulkanBackend final : public VulkanBackendApi {
  public:
   explicit VulkanBackend(const VulkanBackendOptions& opt) : opt_(opt) {
@@ -76,18 +155,19 @@ class VulkanBackend final : public VulkanBackendApi {
     nv_ = mesh.num_vertices();
     nt_ = mesh.num_triangles();
     ns_ = static_cast<uint32_t>(mesh.segments.size());
+    growth_pending_.clear();
     for (auto& b : buf_) b = VkBufferBox();  // a reused backend frees the previous run's buffers first
     for (uint32_t b = 0; b < GDMR_NUM_BUFFERS; ++b) {
       const VkDeviceSize bytes = kGpuBuffers[b].bytes * gpu_initial_count(b, mesh, opt);
       check_budget(bytes, kGpuBuffers[b].name);
       buf_[b] = VkBufferBox(*ctx_, bytes, kGpuBuffers[b].name);
     }
-    buf_[GDMR_BUF_POINTS].upload(mesh.points);
-    buf_[GDMR_BUF_VERT_KIND].upload(mesh.vert_kind);
-    buf_[GDMR_BUF_TRI_V].upload(mesh.tri_v);
-    buf_[GDMR_BUF_TRI_N].upload(mesh.tri_n);
-    buf_[GDMR_BUF_TRI_SEG].upload(mesh.tri_seg);
-    buf_[GDMR_BUF_TRI_REGION].upload(mesh.tri_region);
+    const std::vector<GpuArrayTransfer> arrays = gpu_mesh_arrays(mesh);
+    if (transfer_staged(arrays)) {
+      gpu_upload_arrays(*slots_, arrays, gpu_transfer_threads());
+    } else {
+      for (const GpuArrayTransfer& a : arrays) buf_[a.buffer].upload_bytes(a.host, a.bytes);
+    }
     if (ns_) {
       buf_[GDMR_BUF_SEGMENTS].upload(mesh.segments);
       buf_[GDMR_BUF_SEG_FLAGS].upload(small_angle_flags(mesh, opt.shell_angle_deg));
@@ -96,6 +176,7 @@ class VulkanBackend final : public VulkanBackendApi {
     if (opt.sizing) buf_[GDMR_BUF_SIZING].upload(opt.sizing->data());
     for (uint32_t b : {GDMR_BUF_EDGE_CLAIM, GDMR_BUF_TRI_MARK, GDMR_BUF_FLIP_CLAIM}) buf_[b].fill(0);
     table_ = VkBufferBox(*ctx_, 8 * GDMR_NUM_BUFFERS, "buffer table");
+    peak_bytes_ = device_bytes();
     table_dirty_ = true;
     work_count_ = 0;
     epoch_ = 0;
@@ -204,6 +285,7 @@ class VulkanBackend final : public VulkanBackendApi {
     reserve(nv_ + w, nt);
     ensure(GDMR_BUF_WINNERS, rec.size() * 4);
     ensure(GDMR_BUF_WORK_OUT, VkDeviceSize(6) * w * 4);
+    flush_growth();
     buf_[GDMR_BUF_WINNERS].upload(rec);
     sync_table();
     PassParams p = params(w);
@@ -248,19 +330,28 @@ class VulkanBackend final : public VulkanBackendApi {
     return flips;
   }
 
+  // The mesh into host memory: the arrays sized on several threads, then the chunked, overlapped copies through
+  // the staging slots (refine/gpu_host.h); small meshes through the context's staging buffer.
   void fetch_impl(Mesh& out) {
-    out.points.resize(nv_);
-    out.vert_kind.resize(nv_);
-    out.tri_v.resize(3 * size_t(nt_));
-    out.tri_n.resize(3 * size_t(nt_));
-    out.tri_seg.resize(3 * size_t(nt_));
-    out.tri_region.resize(nt_);
-    buf_[GDMR_BUF_POINTS].download(out.points);
-    buf_[GDMR_BUF_VERT_KIND].download(out.vert_kind);
-    buf_[GDMR_BUF_TRI_V].download(out.tri_v);
-    buf_[GDMR_BUF_TRI_N].download(out.tri_n);
-    buf_[GDMR_BUF_TRI_SEG].download(out.tri_seg);
-    buf_[GDMR_BUF_TRI_REGION].download(out.tri_region);
+    flush_growth();
+    const unsigned threads = gpu_transfer_threads();
+    gpu_size_mesh_arrays(out, nv_, nt_, threads);
+    const std::vector<GpuArrayTransfer> arrays = gpu_mesh_arrays(out);
+    if (transfer_staged(arrays)) {
+      gpu_download_arrays(*slots_, arrays, threads);
+    } else {
+      for (const GpuArrayTransfer& a : arrays) buf_[a.buffer].download_bytes(a.host, a.bytes);
+    }
+  }
+  // Prepares the staging slots when `arrays` are large enough to go through them.
+  bool transfer_staged(const std::vector<GpuArrayTransfer>& arrays) {
+    uint64_t total = 0;
+    for (const GpuArrayTransfer& a : arrays) total += a.bytes;
+    if (total == 0 || total < gpu_staged_transfer_min_bytes()) return false;
+    if (!slots_) slots_ = std::make_unique<VkStagingSlots>(*ctx_);
+    slots_->prepare(total);
+    slots_->bind(buf_);
+    return true;
   }
 
   uint32_t num_triangles() const override { return nt_; }
@@ -304,6 +395,7 @@ class VulkanBackend final : public VulkanBackendApi {
     for (const auto& b : buf_) total += b.size();
     return total;
   }
+  uint64_t peak_device_bytes() const override { return std::max(peak_bytes_, device_bytes()); }
 
   PassParams params(uint32_t n) const {
     PassParams p = params_;
@@ -316,15 +408,63 @@ class VulkanBackend final : public VulkanBackendApi {
     return p;
   }
 
-  // Grows a buffer to at least `bytes` (geometrically, so repeated growth stays amortised).
+  // Grows a buffer to at least `bytes` (geometrically, so repeated growth stays amortised). The new block is
+  // allocated now; its contents come with the next flush_growth(), one submit for every buffer grown since the
+  // last (a reserve grows a dozen at once). Scratch buffers (gpu_buffer_preserved) are freed first and only
+  // zero-filled; the mesh arrays are copied, the old block held until the flush (counted in the peak). A buffer
+  // grown twice before a flush copies once, from its first block.
   void ensure(uint32_t b, VkDeviceSize bytes) {
     if (buf_[b].size() >= bytes) return;
-    const VkDeviceSize grown = std::max<VkDeviceSize>(bytes, buf_[b].size() + buf_[b].size() / 2);
-    check_budget(grown - buf_[b].size(), kGpuBuffers[b].name);
+    const VkDeviceSize old = buf_[b].size();
+    const VkDeviceSize grown = std::max<VkDeviceSize>(bytes, old + old / 2);
+    check_budget(grown - old, kGpuBuffers[b].name);
     const auto t0 = std::chrono::steady_clock::now();
-    buf_[b].grow(grown);
+    auto pending = std::find_if(growth_pending_.begin(), growth_pending_.end(),
+                                [&](const PendingGrowth& g) { return g.target == buf_[b].handle(); });
+    if (pending != growth_pending_.end() || !gpu_buffer_preserved(b, work_count_)) {
+      // Nothing in the block needs keeping (scratch, or grown since the last flush and not yet filled).
+      buf_[b] = VkBufferBox();
+      try {
+        buf_[b] = VkBufferBox(*ctx_, grown, kGpuBuffers[b].name);
+      } catch (...) {
+        buf_[b] = VkBufferBox(*ctx_, old, kGpuBuffers[b].name);  // what was just freed
+        retarget_growth(pending, b);
+        throw;
+      }
+      retarget_growth(pending, b);
+    } else {
+      VkBufferBox bigger(*ctx_, grown, kGpuBuffers[b].name);  // throws GpuMemoryError, leaving this buffer intact
+      growth_pending_.push_back({std::move(buf_[b]), bigger.handle(), old});
+      buf_[b] = std::move(bigger);
+    }
+    uint64_t held = device_bytes();
+    for (const PendingGrowth& g : growth_pending_) held += g.old.size();
+    peak_bytes_ = std::max(peak_bytes_, held);
     host_time("host: buffer growth", t0);
     table_dirty_ = true;
+  }
+  // The pending fill (and copy) of buffer b now goes to its new block; a new entry for a scratch buffer.
+  void retarget_growth(std::vector<PendingGrowth>::iterator pending, uint32_t b) {
+    if (pending != growth_pending_.end()) pending->target = buf_[b].handle();
+    else growth_pending_.push_back({VkBufferBox(), buf_[b].handle(), 0});
+  }
+  // One submit for every buffer grown since the last: copy the kept part, zero the rest, free the old blocks.
+  void flush_growth() {
+    if (growth_pending_.empty()) return;
+    const auto t0 = std::chrono::steady_clock::now();
+    ctx_->submit_and_wait([&](VkCommandBuffer cmd) {
+      full_barrier(cmd);
+      for (const PendingGrowth& g : growth_pending_) {
+        if (g.keep) {
+          const VkBufferCopy region{0, 0, g.keep};
+          vkCmdCopyBuffer(cmd, g.old.handle(), g.target, 1, &region);
+        }
+        vkCmdFillBuffer(cmd, g.target, g.keep, VK_WHOLE_SIZE, 0);
+      }
+      full_barrier(cmd);
+    });
+    growth_pending_.clear();
+    host_time("host: buffer growth", t0);
   }
   void reserve(uint32_t vertices, uint32_t triangles) {
     if (triangles > GDMR_MAX_TRIANGLES) throw LimitError("mesh would exceed the 2^30 triangles an edge reference can address");
@@ -334,6 +474,7 @@ class VulkanBackend final : public VulkanBackendApi {
     }
   }
   void sync_table() {
+    flush_growth();  // before anything reads the grown buffers (or the table upload's submit could overtake it)
     if (!table_dirty_) return;
     uint64_t addr[GDMR_NUM_BUFFERS];
     for (uint32_t b = 0; b < GDMR_NUM_BUFFERS; ++b) addr[b] = buf_[b].device_address();
@@ -367,6 +508,7 @@ class VulkanBackend final : public VulkanBackendApi {
   // passes of that submit, so the user learns which pass failed.
   template <class F>
   void record(F&& body) {
+    flush_growth();
     passes_in_submit_.clear();
     try {
       ctx_->submit_and_wait([&](VkCommandBuffer cmd) {
@@ -500,6 +642,9 @@ class VulkanBackend final : public VulkanBackendApi {
   std::map<std::string, PassProfile> profile_;
   std::string passes_in_submit_;  // names of the passes recorded in the current submit, for error messages
   VkBufferBox buf_[GDMR_NUM_BUFFERS];
+  std::vector<PendingGrowth> growth_pending_;
+  std::unique_ptr<VkStagingSlots> slots_;  // the mesh transfers' staging slots
+  uint64_t peak_bytes_ = 0;  // the most device memory held at once since load, old blocks awaiting a copy included
   VkBufferBox table_;
   bool table_dirty_ = true;
   PassParams params_;

@@ -35,6 +35,9 @@ class VulkanBackendApi : public Backend {
   virtual std::vector<PassProfile> profile() const = 0;
   // Bytes of device memory held by the mesh and work buffers now.
   virtual uint64_t device_bytes() const = 0;
+  // The most device memory the backend held at once since the last load (old blocks awaiting their copy into a
+  // grown buffer included).
+  virtual uint64_t peak_device_bytes() const = 0;
   // A mesh or work buffer (GDMR_BUF_* in core/layout.h), for a viewer that draws straight from the device
   // arrays. Valid until the next pass (buffers are reallocated when they grow).
   virtual VkBuffer buffer(uint32_t which) const = 0;

@@ -403,11 +403,13 @@ CommandBuffer::CommandBuffer(VkContext& ctx) : ctx_(ctx) {
 }
 
 CommandBuffer::~CommandBuffer() {
+  if (pending_) (void)vkWaitForFences(ctx_.device(), 1, &fence_, VK_TRUE, UINT64_MAX);  // never free one in flight
   vkDestroyFence(ctx_.device(), fence_, nullptr);
   vkFreeCommandBuffers(ctx_.device(), ctx_.pool_, 1, &cmd_);
 }
 
 VkCommandBuffer CommandBuffer::begin() {
+  wait();  // a buffer still executing may not be reset
   if (recording_) end();  // a recording abandoned by an exception: close it so the reset below is legal
   GDMR_VK_CHECK(vkResetCommandBuffer(cmd_, 0));
   VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
@@ -422,11 +424,23 @@ void CommandBuffer::end() {
 }
 
 void CommandBuffer::submit_and_wait() {
+  submit();
+  wait();
+}
+
+void CommandBuffer::submit() {
+  if (pending_) throw std::logic_error("CommandBuffer::submit while the previous submit is pending");
   if (recording_) end();
   VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   si.commandBufferCount = 1;
   si.pCommandBuffers = &cmd_;
   GDMR_VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &si, fence_));
+  pending_ = true;
+}
+
+void CommandBuffer::wait() {
+  if (!pending_) return;
+  pending_ = false;
   GDMR_VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence_, VK_TRUE, UINT64_MAX));
   GDMR_VK_CHECK(vkResetFences(ctx_.device(), 1, &fence_));
   if (ctx_.injected_result_ != VK_SUCCESS && ctx_.injected_after_-- == 0) {

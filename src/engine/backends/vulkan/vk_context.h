@@ -176,6 +176,10 @@ class CommandBuffer {
   VkCommandBuffer begin();  // resets the buffer and starts recording
   void end();
   void submit_and_wait();   // submits the recorded commands and blocks until the GPU is done
+  // The two halves of submit_and_wait, for overlapping host work with the GPU's: submit() returns at once, wait()
+  // blocks until that submit is done (a no-op when none is pending). One submit pending at a time.
+  void submit();
+  void wait();
   VkCommandBuffer handle() const { return cmd_; }
 
  private:
@@ -183,6 +187,7 @@ class CommandBuffer {
   VkCommandBuffer cmd_ = VK_NULL_HANDLE;
   VkFence fence_ = VK_NULL_HANDLE;
   bool recording_ = false;
+  bool pending_ = false;  // submitted, not yet waited for
 };
 
 }  // namespace gdmr
