@@ -22,7 +22,7 @@ if [ ! -e "$baked/assets" ]; then mkdir -p "$(dirname "$baked")" && ln -sfn "$PW
   echo "THP: $(cat /sys/kernel/mm/transparent_hugepage/enabled 2>/dev/null)"; ./.dev17/new/gdmr --list-devices; } > "$out/gpu.txt" 2>&1
 cat "$out/gpu.txt"
 echo "== tests $(date -u +%T)"
-timeout "${T17_TEST_SECONDS:-100}" ./.dev17/new/gdmr_tests \
+timeout "${T17_TEST_SECONDS:-60}" ./.dev17/new/gdmr_tests \
   --gtest_filter='GpuTransfer.*:*ResidentRuns*:*ResidentLoop*:*DeviceMis*:*CudaPasses*:*CudaRefine*:*VkPasses*' \
   > "$out/tests.log" 2>&1
 echo "gdmr_tests exit $?"; grep -E "^\[  (FAILED|PASSED) |tests ran" "$out/tests.log" | tail -15
@@ -36,5 +36,5 @@ bench() {  # bench NAME BUILD SECONDS ARGS...
 }
 for build in base new; do bench lake $build 60 assets/lake_superior.poly 30 0.125 0.0079 --backends vulkan,cuda; done
 for build in base new; do bench large $build 110 assets/lake_superior.poly 30 0.00115 --backends vulkan,cuda; done
-bench square new 70 assets/square_holes.poly 30 8e-8 2e-8 --backends vulkan,cuda
+[ "${T17_SQUARE:-1}" = 1 ] && bench square new 70 assets/square_holes.poly 30 8e-8 2e-8 --backends vulkan,cuda
 free -g | head -2

@@ -576,6 +576,12 @@ inline void gpu_size_mesh_arrays(Mesh& out, uint32_t nv, uint32_t nt, unsigned t
   });
 }
 
+inline uint64_t gpu_transfer_bytes(std::span<const GpuArrayTransfer> arrays) {
+  uint64_t total = 0;
+  for (const GpuArrayTransfer& a : arrays) total += a.bytes;
+  return total;
+}
+
 // The chunked, overlapped copies, for either host's staging `X`, which provides: slots() (at least 2),
 // slot_bytes(), host(slot) (its mapped / pinned memory), start_download(slot, buffer, offset, bytes) (queues a copy
 // of [offset, offset + bytes) of the device buffer into the slot), start_upload(slot, buffer, offset, bytes) (the
@@ -621,6 +627,43 @@ void gpu_upload_arrays(X& x, std::span<const GpuArrayTransfer> arrays, unsigned 
   }
   for (size_t i = chunks.size() > slots ? chunks.size() - slots : 0; i < chunks.size(); ++i)
     x.wait(static_cast<uint32_t>(i % slots));
+}
+
+// The mesh's upload and fetch for either host: `slots(total)` returns its staging slots (see above), prepared for
+// `total` bytes; `plain(array)` is its blocking copy of one array, for meshes below gpu_staged_transfer_min_bytes().
+template <class Slots, class Plain>
+void gpu_upload_mesh(Mesh& mesh, Slots&& slots, Plain&& plain) {
+  const std::vector<GpuArrayTransfer> arrays = gpu_mesh_arrays(mesh);
+  const uint64_t total = gpu_transfer_bytes(arrays);
+  if (total == 0 || total < gpu_staged_transfer_min_bytes()) {
+    for (const GpuArrayTransfer& a : arrays) plain(a);
+    return;
+  }
+  gpu_upload_arrays(slots(total), arrays, gpu_transfer_threads());
+}
+// The fetch also sizes the host arrays (on several threads) for `nv` vertices and `nt` triangles.
+template <class Slots, class Plain>
+void gpu_fetch_mesh(Mesh& out, uint32_t nv, uint32_t nt, Slots&& slots, Plain&& plain) {
+  const unsigned threads = gpu_transfer_threads();
+  gpu_size_mesh_arrays(out, nv, nt, threads);
+  const std::vector<GpuArrayTransfer> arrays = gpu_mesh_arrays(out);
+  const uint64_t total = gpu_transfer_bytes(arrays);
+  if (total == 0 || total < gpu_staged_transfer_min_bytes()) {
+    for (const GpuArrayTransfer& a : arrays) plain(a);
+    return;
+  }
+  gpu_download_arrays(slots(total), arrays, threads);
+}
+
+// Grows every per-vertex and per-triangle buffer of either host for `vertices` and `triangles` (b.ensure(buffer,
+// bytes) grows one).
+template <class B>
+void gpu_reserve(B& b, uint32_t vertices, uint32_t triangles) {
+  if (triangles > GDMR_MAX_TRIANGLES) throw LimitError("mesh would exceed the 2^30 triangles an edge reference can address");
+  for (uint32_t k = 0; k < GDMR_NUM_BUFFERS; ++k) {
+    if (kGpuBuffers[k].per == GpuPer::kVertex) b.ensure(k, kGpuBuffers[k].bytes * uint64_t(vertices));
+    if (kGpuBuffers[k].per == GpuPer::kTriangle) b.ensure(k, kGpuBuffers[k].bytes * uint64_t(triangles));
+  }
 }
 
 }  // namespace gdmr

@@ -160,12 +160,8 @@ class CudaBackend final : public CudaBackendApi {
       buf_[b] = CudaBuffer(bytes, kGpuBuffers[b].name);  // zero-filled: stamps start at epoch 0
     }
     peak_bytes_ = device_bytes();
-    const std::vector<GpuArrayTransfer> arrays = gpu_mesh_arrays(mesh);
-    if (!transfer_staged(arrays)) {
-      for (const GpuArrayTransfer& a : arrays) buf_[a.buffer].upload_bytes(a.host, a.bytes);
-    } else {
-      gpu_upload_arrays(staging_, arrays, gpu_transfer_threads());
-    }
+    gpu_upload_mesh(mesh, [&](uint64_t total) -> CudaStaging& { return staging(total); },
+                    [&](const GpuArrayTransfer& a) { buf_[a.buffer].upload_bytes(a.host, a.bytes); });
     if (ns_) {
       buf_[GDMR_BUF_SEGMENTS].upload(std::span<const Segment>(mesh.segments));
       const std::vector<uint32_t> flags = small_angle_flags(mesh, opt.shell_angle_deg);
@@ -309,23 +305,14 @@ class CudaBackend final : public CudaBackendApi {
   // The mesh into host memory: the arrays sized on several threads, then the chunked, overlapped copies through
   // the pinned slots (refine/gpu_host.h); small meshes with plain copies.
   void fetch_impl(Mesh& out) {
-    const unsigned threads = gpu_transfer_threads();
-    gpu_size_mesh_arrays(out, nv_, nt_, threads);
-    const std::vector<GpuArrayTransfer> arrays = gpu_mesh_arrays(out);
-    if (!transfer_staged(arrays)) {
-      for (const GpuArrayTransfer& a : arrays) buf_[a.buffer].download_bytes(a.host, a.bytes);
-      return;
-    }
-    gpu_download_arrays(staging_, arrays, threads);
+    gpu_fetch_mesh(out, nv_, nt_, [&](uint64_t total) -> CudaStaging& { return staging(total); },
+                   [&](const GpuArrayTransfer& a) { buf_[a.buffer].download_bytes(a.host, a.bytes); });
   }
-  // Prepares the pinned slots when `arrays` are large enough to go through them.
-  bool transfer_staged(const std::vector<GpuArrayTransfer>& arrays) {
-    uint64_t total = 0;
-    for (const GpuArrayTransfer& a : arrays) total += a.bytes;
-    if (total == 0 || total < gpu_staged_transfer_min_bytes()) return false;
+  // The pinned slots, prepared for transfers of `total` bytes.
+  CudaStaging& staging(uint64_t total) {
     staging_.prepare(total);
     staging_.bind(buf_);
-    return true;
+    return staging_;
   }
 
   uint32_t num_triangles() const override { return nt_; }
@@ -378,13 +365,7 @@ class CudaBackend final : public CudaBackendApi {
     peak_bytes_ = std::max(peak_bytes_, device_bytes() + (keep ? old : 0));
     host_time("host: buffer growth", t0);
   }
-  void reserve(uint32_t vertices, uint32_t triangles) {
-    if (triangles > GDMR_MAX_TRIANGLES) throw LimitError("mesh would exceed the 2^30 triangles an edge reference can address");
-    for (uint32_t b = 0; b < GDMR_NUM_BUFFERS; ++b) {
-      if (kGpuBuffers[b].per == GpuPer::kVertex) ensure(b, kGpuBuffers[b].bytes * vertices);
-      if (kGpuBuffers[b].per == GpuPer::kTriangle) ensure(b, kGpuBuffers[b].bytes * triangles);
-    }
-  }
+  void reserve(uint32_t vertices, uint32_t triangles) { gpu_reserve(*this, vertices, triangles); }
   // The lists trade places: what this pass queued is what the next one reads (the next launch carries the new
   // pointers, so nothing else needs updating).
   void swap_work(uint32_t count) {

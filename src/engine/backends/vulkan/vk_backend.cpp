@@ -162,12 +162,8 @@ class VulkanBackend final : public VulkanBackendApi {
       check_budget(bytes, kGpuBuffers[b].name);
       buf_[b] = VkBufferBox(*ctx_, bytes, kGpuBuffers[b].name);
     }
-    const std::vector<GpuArrayTransfer> arrays = gpu_mesh_arrays(mesh);
-    if (transfer_staged(arrays)) {
-      gpu_upload_arrays(*slots_, arrays, gpu_transfer_threads());
-    } else {
-      for (const GpuArrayTransfer& a : arrays) buf_[a.buffer].upload_bytes(a.host, a.bytes);
-    }
+    gpu_upload_mesh(mesh, [&](uint64_t total) -> VkStagingSlots& { return staging_slots(total); },
+                    [&](const GpuArrayTransfer& a) { buf_[a.buffer].upload_bytes(a.host, a.bytes); });
     if (ns_) {
       buf_[GDMR_BUF_SEGMENTS].upload(mesh.segments);
       buf_[GDMR_BUF_SEG_FLAGS].upload(small_angle_flags(mesh, opt.shell_angle_deg));
@@ -334,24 +330,15 @@ class VulkanBackend final : public VulkanBackendApi {
   // the staging slots (refine/gpu_host.h); small meshes through the context's staging buffer.
   void fetch_impl(Mesh& out) {
     flush_growth();
-    const unsigned threads = gpu_transfer_threads();
-    gpu_size_mesh_arrays(out, nv_, nt_, threads);
-    const std::vector<GpuArrayTransfer> arrays = gpu_mesh_arrays(out);
-    if (transfer_staged(arrays)) {
-      gpu_download_arrays(*slots_, arrays, threads);
-    } else {
-      for (const GpuArrayTransfer& a : arrays) buf_[a.buffer].download_bytes(a.host, a.bytes);
-    }
+    gpu_fetch_mesh(out, nv_, nt_, [&](uint64_t total) -> VkStagingSlots& { return staging_slots(total); },
+                   [&](const GpuArrayTransfer& a) { buf_[a.buffer].download_bytes(a.host, a.bytes); });
   }
-  // Prepares the staging slots when `arrays` are large enough to go through them.
-  bool transfer_staged(const std::vector<GpuArrayTransfer>& arrays) {
-    uint64_t total = 0;
-    for (const GpuArrayTransfer& a : arrays) total += a.bytes;
-    if (total == 0 || total < gpu_staged_transfer_min_bytes()) return false;
+  // The staging slots, prepared for transfers of `total` bytes.
+  VkStagingSlots& staging_slots(uint64_t total) {
     if (!slots_) slots_ = std::make_unique<VkStagingSlots>(*ctx_);
     slots_->prepare(total);
     slots_->bind(buf_);
-    return true;
+    return *slots_;
   }
 
   uint32_t num_triangles() const override { return nt_; }
@@ -466,13 +453,7 @@ class VulkanBackend final : public VulkanBackendApi {
     growth_pending_.clear();
     host_time("host: buffer growth", t0);
   }
-  void reserve(uint32_t vertices, uint32_t triangles) {
-    if (triangles > GDMR_MAX_TRIANGLES) throw LimitError("mesh would exceed the 2^30 triangles an edge reference can address");
-    for (uint32_t b = 0; b < GDMR_NUM_BUFFERS; ++b) {
-      if (kGpuBuffers[b].per == GpuPer::kVertex) ensure(b, kGpuBuffers[b].bytes * vertices);
-      if (kGpuBuffers[b].per == GpuPer::kTriangle) ensure(b, kGpuBuffers[b].bytes * triangles);
-    }
-  }
+  void reserve(uint32_t vertices, uint32_t triangles) { gpu_reserve(*this, vertices, triangles); }
   void sync_table() {
     flush_growth();  // before anything reads the grown buffers (or the table upload's submit could overtake it)
     if (!table_dirty_) return;
