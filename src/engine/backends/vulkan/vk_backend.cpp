@@ -482,6 +482,11 @@ class VulkanBackend final : public VulkanBackendApi {
                                 (passes_in_submit_.empty() ? "" : ", after GPU passes " + passes_in_submit_) + "]";
       if (dynamic_cast<const DeviceLostError*>(&e)) throw DeviceLostError(what + where, e.result());
       throw VulkanError(what + where, e.result());
+    } catch (const LimitError&) {
+      // A growth stopped half way (budget or device full): the buffers grown before it get their contents now,
+      // so the mesh the run ends with is whole for whoever reads the buffers next (fetch, the viewer).
+      flush_growth();
+      throw;
     }
   }
 
