@@ -21,11 +21,14 @@ if [ ! -e "$baked/assets" ]; then mkdir -p "$(dirname "$baked")" && ln -sfn "$PW
 { nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader; nproc; free -g | head -2;
   echo "THP: $(cat /sys/kernel/mm/transparent_hugepage/enabled 2>/dev/null)"; ./.dev17/new/gdmr --list-devices; } > "$out/gpu.txt" 2>&1
 cat "$out/gpu.txt"
-echo "== tests $(date -u +%T)"
-timeout "${T17_TEST_SECONDS:-60}" ./.dev17/new/gdmr_tests \
-  --gtest_filter='GpuTransfer.*:*ResidentRuns*:*ResidentLoop*:*DeviceMis*:*CudaPasses*:*CudaRefine*:*VkPasses*' \
-  > "$out/tests.log" 2>&1
-echo "gdmr_tests exit $?"; grep -E "^\[  (FAILED|PASSED) |tests ran" "$out/tests.log" | tail -15
+# Knobs for a short lease: T17_TEST_SECONDS (0: no tests), T17_TEST_FILTER, T17_LAKE_AREAS, T17_SQUARE=0.
+if [ "${T17_TEST_SECONDS:-60}" != 0 ]; then
+  echo "== tests $(date -u +%T)"
+  timeout "${T17_TEST_SECONDS:-60}" ./.dev17/new/gdmr_tests \
+    --gtest_filter="${T17_TEST_FILTER:-GpuTransfer.*:*ResidentRuns*:*ResidentLoop*:*DeviceMis*:*CudaPasses*:*CudaRefine*:*VkPasses*}" \
+    > "$out/tests.log" 2>&1
+  echo "gdmr_tests exit $?"; grep -E "^\[  (FAILED|PASSED|  OK) |tests ran" "$out/tests.log" | tail -40
+fi
 common=(--mis device --batch 8 --check-distinct --cgal-max-triangles 0)
 bench() {  # bench NAME BUILD SECONDS ARGS...
   local name=$1 build=$2 secs=$3
@@ -34,7 +37,7 @@ bench() {  # bench NAME BUILD SECONDS ARGS...
   timeout "$secs" ./.dev17/$build/bench_backends "$@" "${common[@]}" --csv "$out/${name}_$build.csv" | tee -a "$out/${name}_$build.md"
   echo "== $name $build: exit ${PIPESTATUS[0]} $(date -u +%T)"
 }
-for build in base new; do bench lake $build 60 assets/lake_superior.poly 30 0.125 0.0079 --backends vulkan,cuda; done
+for build in base new; do bench lake $build 60 assets/lake_superior.poly 30 ${T17_LAKE_AREAS:-0.125 0.0079} --backends vulkan,cuda; done
 for build in base new; do bench large $build 110 assets/lake_superior.poly 30 0.00115 --backends vulkan,cuda; done
 [ "${T17_SQUARE:-1}" = 1 ] && bench square new 70 assets/square_holes.poly 30 8e-8 2e-8 --backends vulkan,cuda
 free -g | head -2
