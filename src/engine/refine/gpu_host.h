@@ -17,6 +17,7 @@
 #include <string>
 #include <system_error>
 #include <thread>
+#include <utility>
 #include <vector>
 #ifdef __linux__
 #include <sys/mman.h>
@@ -545,33 +546,64 @@ inline void gpu_parallel_memcpy(void* dst, const void* src, size_t bytes, unsign
   });
 }
 
-// A vector sized to `n` elements, its old contents dropped (the download overwrites all of it): fresh storage,
-// transparent huge pages asked for where the kernel offers them (a 2 MiB fault instead of 512 small ones), then
-// the zero fill that std::vector's resize must do.
+// Fresh storage for `n` elements of `v`, its old contents dropped (the download overwrites all of it), with
+// transparent huge pages asked for where the kernel offers them (one 2 MiB fault instead of 512 small ones).
+// Returns the storage's byte range for gpu_prefault.
 template <class T>
-void gpu_fresh_array(std::vector<T>& v, size_t n) {
+std::pair<char*, size_t> gpu_fresh_storage(std::vector<T>& v, size_t n) {
   std::vector<T>().swap(v);
   v.reserve(n);
+  char* p = reinterpret_cast<char*>(v.data());
 #ifdef __linux__
   constexpr uintptr_t kHuge = uintptr_t(2) << 20;
-  const uintptr_t begin = (reinterpret_cast<uintptr_t>(v.data()) + kHuge - 1) & ~(kHuge - 1);
-  const uintptr_t end = (reinterpret_cast<uintptr_t>(v.data()) + n * sizeof(T)) & ~(kHuge - 1);
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1);
+  const uintptr_t end = (reinterpret_cast<uintptr_t>(p) + n * sizeof(T)) & ~(kHuge - 1);
   if (end > begin) (void)madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
 #endif
-  v.resize(n);
+  return {p, n * sizeof(T)};
 }
 
-// Sizes the fetch's host arrays for `nv` vertices and `nt` triangles, each array on its own thread.
+// Faults in the pages of [p, p + bytes) (allocated, not yet touched) from up to `threads` threads, in 64 MiB
+// pieces: the kernel's page faults and zeroing, the bulk of the first touch, then run in parallel, and the zero
+// fill std::vector::resize must still do runs over mapped memory at memory speed. Where the kernel lacks
+// MADV_POPULATE_WRITE (Linux < 5.14) this does nothing and resize faults the pages in as before.
+inline void gpu_prefault(std::span<const std::pair<char*, size_t>> ranges, unsigned threads) {
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
+  constexpr uintptr_t kPage = 4096, kPiece = uintptr_t(64) << 20;
+  struct Piece {
+    uintptr_t begin, end;
+  };
+  std::vector<Piece> pieces;
+  for (const auto& [p, bytes] : ranges) {
+    const uintptr_t begin = (reinterpret_cast<uintptr_t>(p) + kPage - 1) & ~(kPage - 1);
+    const uintptr_t end = (reinterpret_cast<uintptr_t>(p) + bytes) & ~(kPage - 1);
+    for (uintptr_t b = begin; b < end; b += kPiece) pieces.push_back({b, std::min(end, b + kPiece)});
+  }
+  gpu_parallel_for(pieces.size(), threads, [&](size_t k) {
+    (void)madvise(reinterpret_cast<void*>(pieces[k].begin), pieces[k].end - pieces[k].begin, MADV_POPULATE_WRITE);
+  });
+#else
+  (void)ranges;
+  (void)threads;
+#endif
+}
+
+// Sizes the fetch's host arrays for `nv` vertices and `nt` triangles: fresh storage for all six, its pages
+// faulted in on `threads` threads, then the six resizes (their zero fill) on six.
 inline void gpu_size_mesh_arrays(Mesh& out, uint32_t nv, uint32_t nt, unsigned threads) {
   const size_t n3 = 3 * size_t(nt);
+  const std::pair<char*, size_t> ranges[] = {
+      gpu_fresh_storage(out.tri_v, n3),   gpu_fresh_storage(out.tri_n, n3),   gpu_fresh_storage(out.tri_seg, n3),
+      gpu_fresh_storage(out.points, nv),  gpu_fresh_storage(out.tri_region, nt), gpu_fresh_storage(out.vert_kind, nv)};
+  gpu_prefault(ranges, threads);
   gpu_parallel_for(6, threads, [&](size_t k) {
     switch (k) {
-      case 0: gpu_fresh_array(out.tri_v, n3); break;
-      case 1: gpu_fresh_array(out.tri_n, n3); break;
-      case 2: gpu_fresh_array(out.tri_seg, n3); break;
-      case 3: gpu_fresh_array(out.points, nv); break;
-      case 4: gpu_fresh_array(out.tri_region, nt); break;
-      case 5: gpu_fresh_array(out.vert_kind, nv); break;
+      case 0: out.tri_v.resize(n3); break;
+      case 1: out.tri_n.resize(n3); break;
+      case 2: out.tri_seg.resize(n3); break;
+      case 3: out.points.resize(nv); break;
+      case 4: out.tri_region.resize(nt); break;
+      case 5: out.vert_kind.resize(nv); break;
     }
   });
 }
