@@ -414,11 +414,17 @@ TEST_P(ResidentRuns, StagedTransfersKeepTheMesh) {
   GDMR_SKIP_IF_UNAVAILABLE(GetParam());
   const RefineOptions opt = device_mis(30, 2);
   const Outcome& ref = reference("lake_superior_coarse_q30_a2", "lake_superior_coarse", opt);
-  ASSERT_EQ(setenv("GDMR_STAGED_TRANSFER_MIN", "0", 1), 0);
-  const Outcome r = refine(GetParam(), "lake_superior_coarse", opt);
-  unsetenv("GDMR_STAGED_TRANSFER_MIN");
-  expect_same_outcome(ref.report, r.report, "staged transfers on " + GetParam());
-  expect_same_mesh(ref.mesh, r.mesh, "staged transfers on " + GetParam());
+  // Slots of 4 MiB (one chunk per array here) and of 64 KiB (many chunks, every slot reused).
+  for (const char* slot : {"4194304", "65536"}) {
+    ASSERT_EQ(setenv("GDMR_STAGED_TRANSFER_MIN", "0", 1), 0);
+    ASSERT_EQ(setenv("GDMR_STAGED_SLOT_BYTES", slot, 1), 0);
+    const Outcome r = refine(GetParam(), "lake_superior_coarse", opt);
+    unsetenv("GDMR_STAGED_TRANSFER_MIN");
+    unsetenv("GDMR_STAGED_SLOT_BYTES");
+    const std::string what = "staged transfers, slots of " + std::string(slot) + " bytes, on " + GetParam();
+    expect_same_outcome(ref.report, r.report, what);
+    expect_same_mesh(ref.mesh, r.mesh, what);
+  }
 }
 
 // ---- 4. The observer sees every iteration of a batch ---------------------------------------------------------------

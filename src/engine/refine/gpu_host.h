@@ -501,6 +501,15 @@ inline uint64_t gpu_staged_transfer_min_bytes() {
   return e && *e ? std::strtoull(e, nullptr, 10) : uint64_t(16) << 20;
 }
 
+// The staging slots' size for transfers of `total` bytes: an eighth of it, 4 to 64 MiB (GDMR_STAGED_SLOT_BYTES
+// sets it, for the tests: small slots make small meshes take many chunks).
+inline uint64_t gpu_staging_slot_bytes(uint64_t total) {
+  if (const char* e = std::getenv("GDMR_STAGED_SLOT_BYTES"); e && *e)
+    return std::max<uint64_t>(256, std::strtoull(e, nullptr, 10) & ~uint64_t(255));
+  const uint64_t mib = uint64_t(1) << 20;
+  return std::clamp<uint64_t>((total / 8 + mib - 1) & ~(mib - 1), 4 * mib, 64 * mib);
+}
+
 // Host threads for the copies (memory bandwidth saturates well before every core of a big host).
 inline unsigned gpu_transfer_threads() { return std::clamp(std::thread::hardware_concurrency(), 1u, 8u); }
 

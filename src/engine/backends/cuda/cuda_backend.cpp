@@ -61,9 +61,10 @@ class CudaStaging {
   CudaStaging& operator=(const CudaStaging&) = delete;
   ~CudaStaging() { release(); }
 
-  // Slots for transfers of `total` bytes: an eighth of it each, 4 to 64 MiB.
+  // Slots for transfers of `total` bytes (gpu_staging_slot_bytes).
   void prepare(uint64_t total) {
-    const uint64_t want = std::clamp<uint64_t>((total / 8 + (1u << 20) - 1) & ~uint64_t((1u << 20) - 1), 4u << 20, 64u << 20);
+    const uint64_t want = gpu_staging_slot_bytes(total);
+    chunk_ = want;  // slots larger than that (from a larger mesh before) serve as they are
     if (want <= bytes_) return;
     release();
     for (Slot& s : slot_) {
@@ -75,7 +76,7 @@ class CudaStaging {
   void bind(CudaBuffer* buffers) { buf_ = buffers; }
 
   uint32_t slots() const { return kSlots; }
-  uint64_t slot_bytes() const { return bytes_; }
+  uint64_t slot_bytes() const { return chunk_; }
   void* host(uint32_t s) const { return slot_[s].host; }
   void start_download(uint32_t s, uint32_t b, uint64_t offset, uint64_t bytes) {
     GDMR_CUDA_CHECK(cudaMemcpyAsync(slot_[s].host, static_cast<const char*>(buf_[b].data()) + offset, bytes,
@@ -103,7 +104,8 @@ class CudaStaging {
     bytes_ = 0;
   }
   Slot slot_[kSlots];
-  uint64_t bytes_ = 0;
+  uint64_t bytes_ = 0;  // each slot's size
+  uint64_t chunk_ = 0;  // the chunk size of the current transfer (<= bytes_)
   CudaBuffer* buf_ = nullptr;
 };
 
