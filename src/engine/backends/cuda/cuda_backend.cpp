@@ -49,6 +49,66 @@ static_assert(sizeof(Vec2) == 16 && sizeof(Segment) == 12, "mesh arrays must be 
 
 using Counters = GpuCounters;
 
+// Pinned host slots for the chunked, overlapped mesh transfers (refine/gpu_host.h gpu_download_arrays /
+// gpu_upload_arrays). The copies go on the legacy default stream, so they follow every kernel launched before
+// them, and each slot's event says when its copy is done. Kept for the backend's life (pinning costs a few ms per
+// 10 MiB), reallocated only when a larger mesh wants larger slots.
+class CudaStaging {
+ public:
+  static constexpr uint32_t kSlots = 3;
+  CudaStaging() = default;
+  CudaStaging(const CudaStaging&) = delete;
+  CudaStaging& operator=(const CudaStaging&) = delete;
+  ~CudaStaging() { release(); }
+
+  // Slots for transfers of `total` bytes (gpu_staging_slot_bytes).
+  void prepare(uint64_t total) {
+    const uint64_t want = gpu_staging_slot_bytes(total);
+    chunk_ = want;  // slots larger than that (from a larger mesh before) serve as they are
+    if (want <= bytes_) return;
+    release();
+    for (Slot& s : slot_) {
+      GDMR_CUDA_CHECK(cudaHostAlloc(&s.host, want, cudaHostAllocDefault));
+      GDMR_CUDA_CHECK(cudaEventCreateWithFlags(&s.done, cudaEventDisableTiming));
+    }
+    bytes_ = want;
+  }
+  void bind(CudaBuffer* buffers) { buf_ = buffers; }
+
+  uint32_t slots() const { return kSlots; }
+  uint64_t slot_bytes() const { return chunk_; }
+  void* host(uint32_t s) const { return slot_[s].host; }
+  void start_download(uint32_t s, uint32_t b, uint64_t offset, uint64_t bytes) {
+    GDMR_CUDA_CHECK(cudaMemcpyAsync(slot_[s].host, static_cast<const char*>(buf_[b].data()) + offset, bytes,
+                                    cudaMemcpyDeviceToHost, 0));
+    GDMR_CUDA_CHECK(cudaEventRecord(slot_[s].done, 0));
+  }
+  void start_upload(uint32_t s, uint32_t b, uint64_t offset, uint64_t bytes) {
+    GDMR_CUDA_CHECK(cudaMemcpyAsync(static_cast<char*>(buf_[b].data()) + offset, slot_[s].host, bytes,
+                                    cudaMemcpyHostToDevice, 0));
+    GDMR_CUDA_CHECK(cudaEventRecord(slot_[s].done, 0));
+  }
+  void wait(uint32_t s) { GDMR_CUDA_CHECK(cudaEventSynchronize(slot_[s].done)); }
+
+ private:
+  struct Slot {
+    void* host = nullptr;
+    cudaEvent_t done = nullptr;
+  };
+  void release() noexcept {
+    for (Slot& s : slot_) {
+      if (s.host) (void)cudaFreeHost(s.host);
+      if (s.done) (void)cudaEventDestroy(s.done);
+      s = Slot{};
+    }
+    bytes_ = 0;
+  }
+  Slot slot_[kSlots];
+  uint64_t bytes_ = 0;  // each slot's size
+  uint64_t chunk_ = 0;  // the chunk size of the current transfer (<= bytes_)
+  CudaBuffer* buf_ = nullptr;
+};
+
 [[noreturn]] void no_gpu(cudaError_t err) {
   throw std::runtime_error(std::string("CUDA backend needs an NVIDIA GPU: ") + cudaGetErrorString(err));
 }
@@ -101,12 +161,9 @@ class CudaBackend final : public CudaBackendApi {
       buf_[b] = CudaBuffer();  // free the previous mesh's buffer before allocating this one's
       buf_[b] = CudaBuffer(bytes, kGpuBuffers[b].name);  // zero-filled: stamps start at epoch 0
     }
-    buf_[GDMR_BUF_POINTS].upload(std::span<const Vec2>(mesh.points));
-    buf_[GDMR_BUF_VERT_KIND].upload(std::span<const uint32_t>(mesh.vert_kind));
-    buf_[GDMR_BUF_TRI_V].upload(std::span<const uint32_t>(mesh.tri_v));
-    buf_[GDMR_BUF_TRI_N].upload(std::span<const uint32_t>(mesh.tri_n));
-    buf_[GDMR_BUF_TRI_SEG].upload(std::span<const uint32_t>(mesh.tri_seg));
-    buf_[GDMR_BUF_TRI_REGION].upload(std::span<const uint32_t>(mesh.tri_region));
+    peak_bytes_ = device_bytes();
+    gpu_upload_mesh(mesh, [&](uint64_t total) -> CudaStaging& { return staging(total); },
+                    [&](const GpuArrayTransfer& a) { buf_[a.buffer].upload_bytes(a.host, a.bytes); });
     if (ns_) {
       buf_[GDMR_BUF_SEGMENTS].upload(std::span<const Segment>(mesh.segments));
       const std::vector<uint32_t> flags = small_angle_flags(mesh, opt.shell_angle_deg);
@@ -245,19 +302,17 @@ class CudaBackend final : public CudaBackendApi {
     return flips;
   }
 
+  // The mesh into host memory: the arrays sized on several threads, then the chunked, overlapped copies through
+  // the pinned slots (refine/gpu_host.h); small meshes with plain copies.
   void fetch_impl(Mesh& out) {
-    out.points.resize(nv_);
-    out.vert_kind.resize(nv_);
-    out.tri_v.resize(3 * size_t(nt_));
-    out.tri_n.resize(3 * size_t(nt_));
-    out.tri_seg.resize(3 * size_t(nt_));
-    out.tri_region.resize(nt_);
-    buf_[GDMR_BUF_POINTS].download(std::span<Vec2>(out.points));
-    buf_[GDMR_BUF_VERT_KIND].download(std::span<uint32_t>(out.vert_kind));
-    buf_[GDMR_BUF_TRI_V].download(std::span<uint32_t>(out.tri_v));
-    buf_[GDMR_BUF_TRI_N].download(std::span<uint32_t>(out.tri_n));
-    buf_[GDMR_BUF_TRI_SEG].download(std::span<uint32_t>(out.tri_seg));
-    buf_[GDMR_BUF_TRI_REGION].download(std::span<uint32_t>(out.tri_region));
+    gpu_fetch_mesh(out, nv_, nt_, [&](uint64_t total) -> CudaStaging& { return staging(total); },
+                   [&](const GpuArrayTransfer& a) { buf_[a.buffer].download_bytes(a.host, a.bytes); });
+  }
+  // The pinned slots, prepared for transfers of `total` bytes.
+  CudaStaging& staging(uint64_t total) {
+    staging_.prepare(total);
+    staging_.bind(buf_);
+    return staging_;
   }
 
   uint32_t num_triangles() const override { return nt_; }
@@ -284,6 +339,7 @@ class CudaBackend final : public CudaBackendApi {
     for (const auto& b : buf_) total += b.size();
     return total;
   }
+  uint64_t peak_device_bytes() const override { return std::max(peak_bytes_, device_bytes()); }
 
   PassArgs args(uint32_t n) const {
     PassArgs a;
@@ -297,20 +353,19 @@ class CudaBackend final : public CudaBackendApi {
     return a;
   }
 
-  // Grows a buffer to at least `bytes` (geometrically, so repeated growth stays amortised).
+  // Grows a buffer to at least `bytes` (geometrically, so repeated growth stays amortised). Scratch buffers
+  // (gpu_buffer_preserved) come fresh and zero-filled, the old one freed first; the mesh arrays are copied, the
+  // old and the new held together for the copy (counted in the peak).
   void ensure(uint32_t b, size_t bytes) {
     if (buf_[b].size() >= bytes) return;
     const auto t0 = std::chrono::steady_clock::now();
-    buf_[b].grow(std::max<size_t>(bytes, buf_[b].size() + buf_[b].size() / 2));
+    const bool keep = gpu_buffer_preserved(b, work_count_);
+    const size_t old = buf_[b].size();
+    buf_[b].grow(std::max<size_t>(bytes, old + old / 2), keep);
+    peak_bytes_ = std::max(peak_bytes_, device_bytes() + (keep ? old : 0));
     host_time("host: buffer growth", t0);
   }
-  void reserve(uint32_t vertices, uint32_t triangles) {
-    if (triangles > GDMR_MAX_TRIANGLES) throw LimitError("mesh would exceed the 2^30 triangles an edge reference can address");
-    for (uint32_t b = 0; b < GDMR_NUM_BUFFERS; ++b) {
-      if (kGpuBuffers[b].per == GpuPer::kVertex) ensure(b, kGpuBuffers[b].bytes * vertices);
-      if (kGpuBuffers[b].per == GpuPer::kTriangle) ensure(b, kGpuBuffers[b].bytes * triangles);
-    }
-  }
+  void reserve(uint32_t vertices, uint32_t triangles) { gpu_reserve(*this, vertices, triangles); }
   // The lists trade places: what this pass queued is what the next one reads (the next launch carries the new
   // pointers, so nothing else needs updating).
   void swap_work(uint32_t count) {
@@ -428,6 +483,8 @@ class CudaBackend final : public CudaBackendApi {
   std::unique_ptr<CudaProfiler> profiler_;
   std::map<std::string, CudaPassProfile> profile_;
   CudaBuffer buf_[GDMR_NUM_BUFFERS];
+  CudaStaging staging_;     // pinned slots of the mesh transfers
+  uint64_t peak_bytes_ = 0;  // the most device memory held at once since load, transient copies included
   PassParams params_;
   uint32_t nv_ = 0, nt_ = 0, ns_ = 0, epoch_ = 0, work_count_ = 0;
   bool claims_dirty_ = false;  // mis_claim / win_at hold marks the resident loop must clear first
