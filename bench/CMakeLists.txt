@@ -39,3 +39,8 @@ if(TARGET gdmr_cuda)
   target_link_libraries(bench_backends PRIVATE gdmr_cuda)
   target_compile_definitions(bench_backends PRIVATE GDMR_HAVE_CUDA=1)
 endif()
+
+# bench_backend_auto: the time `--backend auto` takes to decide (no GPU: no driver probing) and a small run with it.
+add_executable(bench_backend_auto bench_backend_auto.cpp)
+target_link_libraries(bench_backend_auto PRIVATE gdmr_api)
+target_compile_definitions(bench_backend_auto PRIVATE GDMR_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

@@ -52,7 +52,7 @@ for path in sys.argv[1:]:
     say("points", len(m.points))
     for i in (0, 1, len(m.points) - 1):
         say("point", i, repr(float(m.points[i][0])), repr(float(m.points[i][1])), repr(float(m.points[i][2])))
-    for kind in ("line", "triangle"):
+    for kind in ("line", "triangle", "line3", "triangle6"):
         blocks = [k for k, c in enumerate(m.cells) if c.type == kind]
         say(kind + "s", sum(len(m.cells[k].data) for k in blocks))
         if blocks:
@@ -142,13 +142,15 @@ TEST_F(MeshioRoundTrip, MshBothVersionsAndVtuReadBackByMeshio) {
     ASSERT_EQ(tri.size(), 3u);
     for (uint32_t i = 0; i < 3; ++i) EXPECT_EQ(std::stoul(tri[i]), m.v(t, i)) << "corner " << i;  // meshio is 0-based
     if (msh) {
-      EXPECT_EQ(facts.at(f + " physical_line"), (std::vector<std::string>{"1", "3", "5", "6", "7"}));
+      // Triangle's edge rule: the boundary segments marked 0 carry 1 (io/boundary_markers.h).
+      EXPECT_EQ(facts.at(f + " physical_line"), (std::vector<std::string>{"1", "3", "5", "6"}));
       EXPECT_EQ(facts.at(f + " physical_triangle"), (std::vector<std::string>{"1", "2"}));
       const std::map<std::string, std::vector<std::string>> groups = {
           {"marker_1", {"1", "1"}}, {"marker_3", {"3", "1"}},    {"marker_5", {"5", "1"}},        {"marker_-2", {"6", "1"}},
-          {"marker_0", {"7", "1"}}, {"attribute_1", {"1", "2"}}, {"attribute_7.5", {"2", "2"}},
+          {"attribute_1", {"1", "2"}}, {"attribute_7.5", {"2", "2"}},
       };
       for (const auto& [name, tag_dim] : groups) EXPECT_EQ(facts.at(f + " group " + name), tag_dim) << name;
+      EXPECT_FALSE(facts.count(f + " group marker_0"));
     } else {
       const auto& area = facts.at(f + " field area");
       EXPECT_EQ(std::stoul(area[0]), m.num_triangles());
@@ -156,11 +158,56 @@ TEST_F(MeshioRoundTrip, MshBothVersionsAndVtuReadBackByMeshio) {
       EXPECT_GT(real(area[2]), 0.0);              // every triangle counter-clockwise
       EXPECT_LE(real(area[3]), 0.05 * (1 + 1e-12));  // the larger regional bound
       const auto& region = facts.at(f + " field region");
-      EXPECT_EQ(real(region[2]), 0.0);  // both regions' indices, no triangle outside them
-      EXPECT_EQ(real(region[3]), 1.0);
+      EXPECT_EQ(real(region[2]), 1.0);  // the regions' attributes (as the .ele's -A column), none outside them
+      EXPECT_EQ(real(region[3]), 7.5);
       const auto& angle = facts.at(f + " field min_angle");
       EXPECT_GE(real(angle[2]), 25 - 1e-9);
     }
+  }
+}
+
+// -o2: six-node triangles and three-node boundary lines in the MSH files, quadratic triangles (VTK type 22) in
+// the binary VTU; every node the .node lists (vertices, then midpoints), in the same numbering.
+TEST_F(MeshioRoundTrip, SecondOrderMshAndVtuReadBackByMeshio) {
+  std::ofstream(path("two.poly")) << kTwoRegions;
+  const std::string cmd = "'" + std::string(GDMR_CLI_PATH) + "' -pq25aAo2 -Q --backend cpu --output '" +
+                          path("two.1") + "' --msh '" + path("two.msh") + "' --msh22 '" + path("two22.msh") +
+                          "' --vtu '" + path("two.vtu") + "' '" + path("two.poly") + "'";
+  ASSERT_EQ(run(cmd), 0);
+  const auto node = testing_files::records(path("two.1.node"));
+  const auto ele = testing_files::records(path("two.1.ele"));
+  const auto poly = testing_files::records(path("two.1.poly"));
+  const unsigned long nodes = std::stoul(node[0][0]), triangles = std::stoul(ele[0][0]);
+  ASSERT_EQ(ele[0][1], "6");
+  const auto facts = meshio_facts({"two.msh", "two22.msh", "two.vtu"});
+  for (const std::string f : {"two.msh", "two22.msh", "two.vtu"}) {
+    SCOPED_TRACE(f);
+    const bool msh = f != "two.vtu";
+    ASSERT_TRUE(facts.count(f + " points"));
+    EXPECT_EQ(std::stoul(facts.at(f + " points")[0]), nodes);
+    EXPECT_EQ(std::stoul(facts.at(f + " triangle6s")[0]), triangles);
+    EXPECT_EQ(std::stoul(facts.at(f + " triangles")[0]), 0u);
+    EXPECT_EQ(std::stol(facts.at(f + " line3s")[0]), msh ? std::stol(poly[1][0]) : 0);
+    // The last node is a midpoint: the .node's coordinates, bit for bit.
+    const auto& p = facts.at(f + " point " + std::to_string(nodes - 1));
+    EXPECT_EQ(real(p[0]), real(node.back()[1]));
+    EXPECT_EQ(real(p[1]), real(node.back()[2]));
+    if (!msh) continue;
+    // gmsh's order (corners, then the midpoints of edges 01, 12, 20) against Triangle's in the .ele (corners,
+    // then the midpoints opposite corners 0, 1, 2), for the first six-node triangle of the first group.
+    const auto& t6 = facts.at(f + " first_triangle6");
+    ASSERT_EQ(t6.size(), 6u);
+    bool found = false;
+    for (size_t r = 1; r < ele.size() && !found; ++r) {
+      if (ele[r].size() < 7 || std::stoul(ele[r][1]) - 1 != std::stoul(t6[0]) ||
+          std::stoul(ele[r][2]) - 1 != std::stoul(t6[1]))
+        continue;
+      found = true;
+      EXPECT_EQ(std::stoul(ele[r][6]) - 1, std::stoul(t6[3]));  // edge 01 is opposite corner 2
+      EXPECT_EQ(std::stoul(ele[r][4]) - 1, std::stoul(t6[4]));  // edge 12 is opposite corner 0
+      EXPECT_EQ(std::stoul(ele[r][5]) - 1, std::stoul(t6[5]));  // edge 20 is opposite corner 1
+    }
+    EXPECT_TRUE(found);
   }
 }
 

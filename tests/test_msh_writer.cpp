@@ -80,7 +80,9 @@ void expect_matches(const MshFile& f, const Mesh& m) {
     for (uint32_t i = 0; i < 3; ++i) {
       const uint32_t e = GDMR_EDGE_REF(t, i);
       if (m.seg(e) == GDMR_NONE) continue;
-      seg_marker[{long(m.org(e)) + 1, long(m.dst(e)) + 1}] = m.segments[m.seg(e)].marker;
+      // Triangle's edge rule (io/boundary_markers.h): a boundary segment marked 0 carries 1.
+      const int marker = m.segments[m.seg(e)].marker;
+      seg_marker[{long(m.org(e)) + 1, long(m.dst(e)) + 1}] = marker != 0 ? marker : m.twin(e) == GDMR_NONE ? 1 : 0;
       if (m.twin(e) == GDMR_NONE || e < m.twin(e)) ++subsegments;
     }
   }
@@ -119,7 +121,7 @@ void expect_matches(const MshFile& f, const Mesh& m) {
 
 const std::map<std::pair<int, int>, std::string> kTwoRegionNames = {
     {{1, 1}, "marker_1"}, {{1, 3}, "marker_3"},      {{1, 5}, "marker_5"},       {{1, 6}, "marker_-2"},
-    {{1, 7}, "marker_0"}, {{2, 1}, "attribute_1"}, {{2, 2}, "attribute_7.5"},
+    {{2, 1}, "attribute_1"}, {{2, 2}, "attribute_7.5"},  // the boundary segments marked 0 are in marker_1
 };
 
 TEST_F(MshWriterTest, Version41RoundTripsWithConsistentEntities) {
@@ -129,7 +131,7 @@ TEST_F(MshWriterTest, Version41RoundTripsWithConsistentEntities) {
   EXPECT_EQ(f.version, "4.1");
   EXPECT_EQ(f.names, kTwoRegionNames);
   // One curve per marker and one surface per attribute, each carrying its one physical group.
-  EXPECT_EQ(f.entity_physicals.size(), 7u);
+  EXPECT_EQ(f.entity_physicals.size(), 6u);
   for (const auto& [key, phys] : f.entity_physicals) {
     ASSERT_EQ(phys.size(), 1u);
     EXPECT_TRUE(f.names.count({key.first, phys[0]})) << key.first << " " << key.second;
@@ -156,7 +158,7 @@ TEST_F(MshWriterTest, WithoutRegionsOneDomainGroup) {
     write_msh(path("one.msh"), m, v);
     const MshFile f = testing_msh::read_msh(path("one.msh"));
     EXPECT_EQ(f.names.at({2, 1}), "domain");
-    EXPECT_EQ(f.names.size(), 6u);
+    EXPECT_EQ(f.names.size(), 5u);  // markers 1, 3, 5, -2 and the domain
     expect_matches(f, m);
   }
 }

@@ -212,7 +212,9 @@ std::vector<std::string> vtu_array(const std::string& xml, const std::string& na
 
 TEST_F(WritersTest, VtuHasCellsPointsAndFields) {
   Grid g(3);
-  write_vtu(path("g.vtu"), g.m, &g.in);
+  VtuOptions text;
+  text.ascii = true;  // the same arrays as the binary default, readable here; meshio reads the binary one
+  write_vtu(path("g.vtu"), g.m, &g.in, text);
   const std::string x = slurp(path("g.vtu"));
   EXPECT_EQ(x.rfind("<?xml", 0), 0u);
   EXPECT_NE(x.find("NumberOfCells=\"18\""), std::string::npos);
@@ -232,7 +234,7 @@ TEST_F(WritersTest, VtuHasCellsPointsAndFields) {
   ASSERT_EQ(r.size(), 18u);
   EXPECT_NEAR(std::stod(a[0]), 45.0, 1e-9);
   EXPECT_NEAR(std::stod(q[0]), shape({0, 0}, {1, 0}, {1, 1}).quality(), 1e-12);
-  EXPECT_EQ(r[0], "-1");
+  EXPECT_EQ(r[0], "0");  // the region attribute: 0 outside every region
   const auto marker = vtu_array(x, "marker"), kind = vtu_array(x, "kind");
   ASSERT_EQ(kind.size(), g.m.num_vertices());
   EXPECT_EQ(kind[0], "0");

@@ -1,4 +1,6 @@
 // Writer tests, continued: PNG pictures (decoded by an independent decoder here) and the stats JSON.
+#include <zlib.h>
+
 #include "writers_fixture.h"
 
 namespace gdmr {
@@ -9,8 +11,8 @@ class PictureAndStatsTest : public WritersTest {};
 
 // ---- PNG ----------------------------------------------------------------------------------------------------
 
-// A decoder for exactly what write_png produces (8-bit palette, stored deflate blocks, filter 0), checking every
-// CRC and the Adler-32 on the way. Written independently of the encoder.
+// A decoder for exactly what write_png produces (8-bit palette, one zlib stream, filter 0), checking every CRC
+// and (through zlib's inflate) the Adler-32 on the way. Written independently of the encoder.
 struct DecodedPng {
   int w = 0, h = 0;
   std::vector<Rgb> pal;
@@ -56,21 +58,14 @@ bool decode_png(const std::string& s, DecodedPng& out, std::string& why) {
   }
   if (!end) return why = "no IEND", false;
   if (z.size() < 6 || ((uint8_t(z[0]) << 8) | uint8_t(z[1])) % 31 != 0) return why = "zlib header", false;
-  std::string raw;
-  size_t p = 2;
-  for (bool last = false; !last;) {
-    if (p + 5 > z.size()) return why = "deflate truncated", false;
-    const uint8_t hdr = uint8_t(z[p]);
-    if ((hdr >> 1) != 0) return why = "not a stored block", false;
-    last = hdr & 1;
-    const uint32_t n = uint8_t(z[p + 1]) | uint8_t(z[p + 2]) << 8, nn = uint8_t(z[p + 3]) | uint8_t(z[p + 4]) << 8;
-    if ((n ^ nn) != 0xFFFF) return why = "LEN/NLEN", false;
-    raw += z.substr(p + 5, n);
-    p += 5 + n;
-  }
-  uint32_t a = 1, b = 0;
-  for (unsigned char c : raw) a = (a + c) % 65521, b = (b + a) % 65521;
-  if (p + 4 > z.size() || be32(z, p) != ((b << 16) | a)) return why = "adler32", false;
+  // zlib's inflate (the encoder deflates through zlib too, but inflate checks the stream and its Adler-32
+  // independently of how it was made).
+  std::string raw(size_t(out.w + 1) * out.h + 1, '\0');
+  uLongf raw_len = static_cast<uLongf>(raw.size());
+  if (uncompress(reinterpret_cast<Bytef*>(raw.data()), &raw_len, reinterpret_cast<const Bytef*>(z.data()),
+                 static_cast<uLong>(z.size())) != Z_OK)
+    return why = "zlib stream", false;
+  raw.resize(raw_len);
   if (raw.size() != size_t(out.w + 1) * out.h) return why = "image size", false;
   for (int y = 0; y < out.h; ++y) {
     if (raw[size_t(y) * (out.w + 1)] != 0) return why = "filter byte", false;
@@ -118,6 +113,19 @@ TEST_F(PictureAndStatsTest, PngDecodesWithMeshInsideAndBackgroundOutside) {
     EXPECT_EQ(std::system(cmd.c_str()), 0) << slurp(path("info.txt"));
     EXPECT_NE(slurp(path("info.txt")).find("PNG 300x"), std::string::npos) << slurp(path("info.txt"));
   }
+}
+
+TEST_F(PictureAndStatsTest, PngIsCompressed) {
+  // A flat-coloured picture compresses far below its raw size (the stored blocks it once used were larger).
+  Grid g(8);
+  SvgOptions o;
+  o.width_px = 800;
+  write_png(path("c.png"), g.m, o);
+  DecodedPng img;
+  std::string why;
+  const std::string bytes = slurp(path("c.png"));
+  ASSERT_TRUE(decode_png(bytes, img, why)) << why;
+  EXPECT_LT(bytes.size() * 10, size_t(img.w) * img.h);
 }
 
 TEST_F(PictureAndStatsTest, PngOfSubPixelTrianglesHasNoGaps) {

@@ -1,8 +1,11 @@
 #include "cli_options.h"
 
+#include "api/triangle_switches.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 
 namespace gdmr {
 
@@ -16,27 +19,6 @@ bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() > suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-// The number glued to a switch letter at w[i]: Triangle takes the digits and dots that follow. For -a an exponent
-// is accepted too (areas in square kilometres vs. millimetres need one), which Triangle does not do; an 'e' only
-// counts as an exponent when a digit (or a sign and a digit) follows, so "-pa0.5e" still asks for an .edge file.
-// Leaves i on the last character consumed.
-std::string take_number(const std::string& w, size_t& i, bool allow_exponent) {
-  size_t j = i + 1;
-  std::string s;
-  while (j < w.size() && (is_digit(w[j]) || w[j] == '.')) s += w[j++];
-  if (allow_exponent && !s.empty() && j < w.size() && (w[j] == 'e' || w[j] == 'E')) {
-    size_t k = j + 1;
-    if (k < w.size() && (w[k] == '+' || w[k] == '-')) ++k;
-    if (k < w.size() && is_digit(w[k])) {
-      s.append(w, j, k - j);
-      j = k;
-      while (j < w.size() && is_digit(w[j])) s += w[j++];
-    }
-  }
-  i = j - 1;
-  return s;
 }
 
 // Strict conversions: Triangle's strtod would read "30.5.5" as 30.5; a typo like that should not pass silently.
@@ -58,93 +40,51 @@ int64_t to_count(const std::string& s, const std::string& what) {
   return static_cast<int64_t>(v);
 }
 
-// Triangle switches gdmr knows but does not implement: refusing them with the reason beats silently producing a
-// different mesh than the user expects.
-const char* unsupported_reason(char c) {
-  switch (c) {
-    case 'u': return "a user-defined triangle test (-u)";
-    case 'j': return "jettisoning unused vertices (-j)";
-    case 'o': return "second-order triangles (-o2)";
-    case 'v': return "Voronoi diagram output (-v)";
-    case 'g': return "OFF (Geomview) output (-g)";
-    case 'B': return "leaving out boundary markers (-B)";
-    case 'I': return "leaving out iteration numbers (-I); --output BASE names the output files instead";
-    case 'O': return "ignoring holes (-O)";
-    case 'X': return "turning exact arithmetic off (-X)";
-    case 's': return "recovering segments by splitting (-s); -D starts from a conforming Delaunay triangulation";
-    case 'L': return "-L";
-    case 'w':
-    case 'W': return "weighted triangulations (-w, -W)";
-    default: return nullptr;
+// The letters are parsed by the API (api/triangle_switches.h, shared with Python's gdmr.triangulate); the
+// CLI keeps its own fields, so the switch state goes there and back.
+void parse_switches(const std::string& word, CliOptions& o) {
+  TriangleSwitches t;
+  t.pslg = o.pslg, t.refine_mesh = o.refine_mesh, t.quality = o.quality, t.min_angle_deg = o.min_angle_deg;
+  t.max_area = o.max_area, t.regional_areas = o.regional_areas, t.region_attributes = o.region_attributes;
+  t.convex_hull = o.convex_hull, t.conforming = o.conforming, t.no_boundary_steiner = o.no_boundary_steiner;
+  t.max_steiner = o.max_steiner, t.quiet = o.quiet, t.verbose = o.verbose, t.no_node = o.no_node;
+  t.no_ele = o.no_ele, t.no_poly = o.no_poly, t.zero_based = o.zero_based, t.edges = o.edges;
+  t.neighbours = o.neighbours, t.check = o.check, t.no_boundary_markers = o.no_boundary_markers;
+  t.jettison = o.jettison, t.no_iteration_numbers = o.no_iteration_numbers, t.ignore_holes = o.ignore_holes;
+  t.second_order = o.second_order, t.help = o.help;
+  try {
+    parse_triangle_switches(word.substr(1), word, t);
+  } catch (const OptionError& e) {
+    throw UsageError(e.what());
   }
+  o.pslg = t.pslg, o.refine_mesh = t.refine_mesh, o.quality = t.quality, o.min_angle_deg = t.min_angle_deg;
+  o.max_area = t.max_area, o.regional_areas = t.regional_areas, o.region_attributes = t.region_attributes;
+  o.convex_hull = t.convex_hull, o.conforming = t.conforming, o.no_boundary_steiner = t.no_boundary_steiner;
+  o.max_steiner = t.max_steiner, o.quiet = t.quiet, o.verbose = t.verbose, o.no_node = t.no_node;
+  o.no_ele = t.no_ele, o.no_poly = t.no_poly, o.zero_based = t.zero_based, o.edges = t.edges;
+  o.neighbours = t.neighbours, o.check = t.check, o.no_boundary_markers = t.no_boundary_markers;
+  o.jettison = t.jettison, o.no_iteration_numbers = t.no_iteration_numbers, o.ignore_holes = t.ignore_holes;
+  o.second_order = t.second_order, o.help = t.help;
+  o.notes.insert(o.notes.end(), t.notes.begin(), t.notes.end());
 }
 
-void parse_switches(const std::string& word, CliOptions& o) {
-  const std::string w = word.substr(1);  // without the dash
-  int y_count = 0;
-  for (size_t i = 0; i < w.size(); ++i) {
-    const char c = w[i];
-    switch (c) {
-      case 'p': o.pslg = true; break;
-      case 'r': o.refine_mesh = true; break;
-      case 'q': {
-        o.quality = true;
-        const std::string n = take_number(w, i, false);
-        if (!n.empty()) {
-          o.min_angle_deg = to_double(n, "-q (minimum angle in degrees)");
-          if (o.min_angle_deg < 0 || o.min_angle_deg >= 60)
-            throw UsageError("-q" + n + ": the minimum angle must be at least 0 and below 60 degrees");
-          if (o.min_angle_deg > 34)
-            o.notes.push_back("-q" + n + ": minimum angles above about 34 degrees may keep refinement from ending; "
-                              "-S or --max-iterations puts a limit on it");
-        }
-        break;
-      }
-      case 'a': {
-        const std::string n = take_number(w, i, true);
-        if (n.empty()) {
-          o.regional_areas = true;
-        } else {
-          o.max_area = to_double(n, "-a (maximum triangle area)");
-          if (!(o.max_area > 0)) throw UsageError("-a" + n + ": the maximum area must be greater than zero");
-        }
-        break;
-      }
-      case 'A': o.region_attributes = true; break;
-      case 'c': o.convex_hull = true; break;
-      case 'D': o.conforming = true; break;
-      case 'Y': ++y_count; break;
-      case 'S': {
-        const std::string n = take_number(w, i, false);
-        o.max_steiner = n.empty() ? 0 : to_count(n, "-S (maximum number of Steiner points)");
-        break;
-      }
-      case 'Q': o.quiet = true; break;
-      case 'V': ++o.verbose; break;
-      case 'N': o.no_node = true; break;
-      case 'E': o.no_ele = true; break;
-      case 'P': o.no_poly = true; break;
-      case 'z': o.zero_based = true; break;
-      case 'e': o.edges = true; break;
-      case 'n': o.neighbours = true; break;
-      case 'C': o.check = true; break;
-      case 'h':
-      case 'H':
-      case '?': o.help = true; break;
-      case 'i':
-      case 'F':
-      case 'l':
-        // Triangle's choice of Delaunay algorithm; the result is the same triangulation whichever is used.
-        o.notes.push_back(std::string("-") + c + " (Triangle's choice of triangulation algorithm) is ignored");
-        break;
-      default:
-        if (const char* why = unsupported_reason(c))
-          throw UsageError(std::string("switch -") + c + " in '" + word + "': " + why +
-                           " is not supported by gdmr (see docs/CLI.md)");
-        throw UsageError(std::string("unknown switch -") + c + " in '" + word + "' (gdmr -h lists the switches)");
-    }
-  }
-  if (y_count > 0) o.no_boundary_steiner = std::max(o.no_boundary_steiner, std::min(y_count, 2));
+// -I names the output like the input: it must not overwrite a file gdmr reads (Triangle would, losing the
+// input), so any output that is an existing input file is refused before anything is read.
+void refuse_overwriting_input(const std::string& base, const CliOptions& o) {
+  std::vector<std::string> inputs = {o.input};
+  if (o.refine_mesh)
+    for (const char* suffix : {".node", ".ele", ".poly", ".area"}) inputs.push_back(o.mesh_base + suffix);
+  else if (ends_with(o.input, ".poly"))
+    inputs.push_back(base + ".node");  // a .poly listing no vertices reads them from the .node beside it
+  std::vector<std::string> outputs;
+  if (!o.no_node) outputs.push_back(base + ".node");
+  if (!o.no_ele) outputs.push_back(base + ".ele");
+  if ((o.pslg || o.convex_hull) && !o.no_poly) outputs.push_back(base + ".poly");
+  for (const std::string& out : outputs)
+    for (const std::string& in : inputs)
+      if (out == in && std::filesystem::exists(in))
+        throw UsageError("-I: the output " + out + " would overwrite an input file; leave it out (-N, -E, -P) or "
+                         "name the output with --output BASE");
 }
 
 // Triangle's input naming: a .node or .poly suffix is stripped (a .poly also switches -p on); a name without
@@ -174,7 +114,8 @@ void resolve_names(const std::string& arg, const std::string& output, CliOptions
     o.input = arg + (o.pslg ? ".poly" : ".node");
     o.input_is_node = !o.pslg;
   }
-  o.output_base = output.empty() ? next_iteration_name(base) : output;
+  o.output_base = !output.empty() ? output : o.no_iteration_numbers ? base : next_iteration_name(base);
+  if (o.no_iteration_numbers && output.empty()) refuse_overwriting_input(base, o);
 }
 
 }  // namespace
@@ -327,11 +268,17 @@ Triangle switches (may be concatenated, numbers follow their letter: -pq30a0.08)
   -q[deg]    quality mesh: no angle below deg (default 20.7)
   -a[area]   no triangle larger than area; -a alone: the .poly's regional area bounds (-r: the .area file)
   -A         regional attributes: one attribute per triangle in the .ele
+  -O         ignore the holes of the .poly
   -c         keep the convex hull (concavities are meshed)
   -D         conforming Delaunay: every triangle is Delaunay, not only constrained Delaunay
   -Y / -YY   no Steiner points on boundary segments / on any segment
   -S[n]      at most n Steiner points (-S alone: none)
   -z         number output from zero
+  -I         no iteration number in the output names (name.poly -> name.node, name.ele; never over an input)
+  -j         leave vertices no triangle uses out of the .node
+  -B         no boundary markers in .node, .poly, .edge
+  -o2        six-node (second-order) triangles in .ele, --msh and --vtu
+  -X         accepted (gdmr's arithmetic is always exact)
   -e / -n    also write .edge / .neigh
   -N -E -P   do not write .node / .ele / .poly
   -C         check the result (as --check)

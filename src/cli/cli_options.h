@@ -39,6 +39,11 @@ struct CliOptions {
   bool edges = false;             // -e
   bool neighbours = false;        // -n
   bool check = false;             // -C or --check
+  bool no_boundary_markers = false; // -B
+  bool jettison = false;          // -j: unused vertices left out of the .node
+  bool no_iteration_numbers = false; // -I: output named like the input (name.poly -> name.node, ...)
+  bool ignore_holes = false;      // -O
+  bool second_order = false;      // -o2: six-node triangles
   bool refine_mesh = false;       // -r: refine the existing mesh mesh_base.node + .ele (-p: + .poly, -a: + .area)
   std::string mesh_base;          // -r: the input name without .node/.ele/.poly/.area
 

@@ -7,6 +7,7 @@
 
 #include "cli_options.h"
 #include "api/backend_select.h"
+#include "interrupt.h"
 #include "run_job.h"
 #include "core/error.h"
 
@@ -27,9 +28,13 @@ int main(int argc, char** argv) {
       std::cout << list_devices_text();
       return 0;
     }
+    install_interrupt_handler();
     const int status = run_job(o, std::cout, std::cerr);
     std::cout.flush();
     return status;
+  } catch (const Interrupted&) {
+    std::cerr << "gdmr: interrupted\n";
+    return 130;
   } catch (const UsageError& e) {
     std::cerr << "gdmr: " << e.what() << '\n';
     return 2;

@@ -10,6 +10,7 @@
 #include "check/checker.h"
 #include "check/quality_stats.h"
 #include "api/backend_select.h"
+#include "interrupt.h"
 #include "progress.h"
 #include "core/error.h"
 #include "existing_mesh_input.h"
@@ -20,6 +21,7 @@
 #include "io/stats_json.h"
 #include "io/svg_writer.h"
 #include "io/triangle_writer.h"
+#include "io/vertex_attributes.h"
 #include "io/vtu_writer.h"
 #include "refine/driver.h"
 #include "refine/sizing_field.h"
@@ -163,6 +165,10 @@ int run_job(const CliOptions& o, std::ostream& out, std::ostream& err) {
   if (o.refine_mesh) existing = read_existing_mesh(existing_mesh_files(o));
   Pslg pslg = o.refine_mesh ? std::move(existing.pslg) : o.input_is_node ? read_node(o.input) : read_pslg(o.input);
   std::vector<std::string> warnings = std::move(existing.warnings);
+  if (o.ignore_holes && !o.refine_mesh) {  // -O (with -r holes are not carved again anyway)
+    pslg.holes.clear();
+    pslg.hole_lines.clear();
+  }
   if (!o.refine_mesh) validate_pslg(pslg, warnings);
   const double s_read = since(t);
   warn_all(err, talk, warnings);
@@ -207,12 +213,17 @@ int run_job(const CliOptions& o, std::ostream& out, std::ostream& err) {
   bool bounds_hold = true;
   bool stopped_early = false;
   double s_refine = 0;
+  // Vertex attributes are interpolated at free Steiner points in the initial mesh (io/vertex_attributes.h).
+  Mesh initial_mesh;
+  if (pslg.num_point_attrs > 0 && o.refines()) initial_mesh = mesh;
   if (o.refines()) {
     t = Clock::now();
     Progress progress(err, talk, o.verbose >= 2);
     Refiner refiner(*backend, mesh, ropt);
-    report = refiner.run([&](const IterationStats& it) { return progress(it); });
+    // Ctrl-C stops at the end of the iteration (interrupt.h).
+    report = refiner.run([&](const IterationStats& it) { return progress(it) && !interrupted(); });
     s_refine = since(t);
+    stop_if_interrupted();
     say(out, talk, "refine",
         backend->name() + " backend, " + describe_stop(report, ropt, bounds_hold) + ", " + format_seconds(s_refine));
     stopped_early = stopped_before_bounds(report, ropt);
@@ -250,20 +261,35 @@ int run_job(const CliOptions& o, std::ostream& out, std::ostream& err) {
   if (o.refines() && !bounds_hold)
     wopt.comment = "gdmr: this mesh does not meet the requested bounds: " + report.stop_message;
   const bool write_mesh = !stopped_early || o.partial;
-  if (o.refine_mesh) wopt.region_attributes = existing.triangle_attributes;  // -r carries the .ele's attributes on
+  if (o.refine_mesh) wopt.region_attributes = existing.triangle_attributes;
+  wopt.boundary_markers = !o.no_boundary_markers;
+  wopt.jettison = o.jettison;
+  const std::vector<double> attributes =
+      vertex_attributes(mesh, pslg, initial_mesh.num_triangles() ? &initial_mesh : nullptr);
+  wopt.vertex_attributes = &attributes;
+  // -o2: the midpoint nodes, shared by .node/.ele, MSH and VTU (io/second_order.h).
+  const SecondOrderNodes second_order = o.second_order && write_mesh ? second_order_nodes(mesh) : SecondOrderNodes{};
+  const SecondOrderNodes* so = o.second_order ? &second_order : nullptr;
+  wopt.second_order = so;  // -r carries the .ele's attributes on
   show_attribute_regions(mesh, existing.area_regions);  // -r with .area: the files show attributes, not area regions
   std::vector<std::string> files;
+  stop_if_interrupted();
   if (write_mesh) files = write_triangle_files(o.output_base, mesh, pslg, wopt);
+  stop_if_interrupted(files);
   if (write_mesh && !o.vtu.empty()) {
-    write_vtu(o.vtu, mesh, &pslg);
+    VtuOptions vopt;
+    vopt.vertex_attributes = &attributes;
+    vopt.num_attributes = pslg.num_point_attrs;
+    vopt.second_order = so;
+    write_vtu(o.vtu, mesh, &pslg, vopt);
     files.push_back(o.vtu);
   }
   if (write_mesh && !o.msh.empty()) {
-    write_msh(o.msh, mesh, MshVersion::k41);
+    write_msh(o.msh, mesh, MshVersion::k41, so);
     files.push_back(o.msh);
   }
   if (write_mesh && !o.msh22.empty()) {
-    write_msh(o.msh22, mesh, MshVersion::k22);
+    write_msh(o.msh22, mesh, MshVersion::k22, so);
     files.push_back(o.msh22);
   }
   if (write_mesh && !o.svg.empty()) {
@@ -281,6 +307,7 @@ int run_job(const CliOptions& o, std::ostream& out, std::ostream& err) {
     files.push_back(o.stats);
     s_write = since(t);
   }
+  stop_if_interrupted(files);  // a Ctrl-C while writing: no partial set of files is left
 
   // --- summary -------------------------------------------------------------------------------------------------
   if (talk) {

@@ -11,4 +11,6 @@ add_library(gdmr_engine STATIC ${GDMR_ENGINE_SOURCES})
 # Installed, the headers keep this layout under include/gdmr (cmake/Install.cmake): "core/mesh.h" resolves both ways.
 target_include_directories(gdmr_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gdmr>)
-target_link_libraries(gdmr_engine PUBLIC CGAL::CGAL)
+# zlib: the compressed PNG and the binary VTU (io/svg_writer.cpp, io/vtu_writer.cpp).
+find_package(ZLIB REQUIRED)
+target_link_libraries(gdmr_engine PUBLIC CGAL::CGAL PRIVATE ZLIB::ZLIB)

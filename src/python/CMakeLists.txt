@@ -44,6 +44,9 @@ if(GDMR_BUILD_TESTS)
   add_test(NAME python_bindings
     COMMAND ${Python3_EXECUTABLE} -m unittest -v test_python
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests)
-  set_tests_properties(python_bindings PROPERTIES TIMEOUT 120
+  add_test(NAME python_triangulate
+    COMMAND ${Python3_EXECUTABLE} -m unittest -v test_python_triangulate
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests)
+  set_tests_properties(python_bindings python_triangulate PROPERTIES TIMEOUT 120
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=$<TARGET_FILE_DIR:gdmr_python>;GDMR_CLI=$<TARGET_FILE:gdmr>;GDMR_ASSETS_DIR=${PROJECT_SOURCE_DIR}/assets;GDMR_TEST_DATA_DIR=${PROJECT_SOURCE_DIR}/tests/data")
 endif()

@@ -13,8 +13,10 @@
 #include <string>
 
 #include "api/gdmr.h"
+#include "interrupt.h"
 #include "numpy_arrays.h"
 #include "stats_dicts.h"
+#include "triangulate.h"
 
 namespace py = pybind11;
 using namespace gdmr;
@@ -50,7 +52,7 @@ Result make_result(Mesher& m, bool run_check) {
 // wrong type raise TypeError, as for any Python function.
 struct Keywords {
   MeshOptions opt;
-  py::object segment_markers = py::none(), vertex_markers = py::none();
+  py::object segment_markers = py::none(), vertex_markers = py::none(), vertex_attributes = py::none();
   py::object progress = py::none();
   bool check = false;
 };
@@ -108,6 +110,8 @@ Keywords parse_keywords(const char* fn, const py::kwargs& kw, bool run_keywords)
       k.segment_markers = py::reinterpret_borrow<py::object>(value);
     } else if (key == "vertex_markers") {
       k.vertex_markers = py::reinterpret_borrow<py::object>(value);
+    } else if (key == "vertex_attributes") {
+      k.vertex_attributes = py::reinterpret_borrow<py::object>(value);
     } else if (run_keywords && key == "progress") {
       k.progress = py::reinterpret_borrow<py::object>(value);
     } else if (run_keywords && key == "check") {
@@ -124,11 +128,12 @@ Pslg input_of(const py::object& vertices, const py::object& segments, const py::
               const py::object& regions, const Keywords& k) {
   if (py::isinstance<Pslg>(vertices)) {
     if (!segments.is_none() || !holes.is_none() || !regions.is_none() || !k.segment_markers.is_none() ||
-        !k.vertex_markers.is_none())
+        !k.vertex_markers.is_none() || !k.vertex_attributes.is_none())
       throw py::type_error("a gdmr.Input already holds segments, holes, regions and markers: pass none of them");
     return vertices.cast<const Pslg&>();
   }
-  return pslg_from_python(vertices, segments, holes, regions, k.segment_markers, k.vertex_markers);
+  return pslg_from_python(vertices, segments, holes, regions, k.segment_markers, k.vertex_markers,
+                          k.vertex_attributes);
 }
 
 Mesher make_mesher(Pslg input, const MeshOptions& opt) {
@@ -137,21 +142,16 @@ Mesher make_mesher(Pslg input, const MeshOptions& opt) {
 }
 
 // Mesher::run with a Python callable as the progress observer; the GIL is released while refining and taken
-// back for each call.
+// back for each call, which also runs Python's signal handlers (interrupt.h).
 void run(Mesher& m, const py::object& progress) {
-  Mesher::Progress observer;
-  if (!progress.is_none()) {
-    observer = [&progress](const IterationStats& it) {
-      py::gil_scoped_acquire gil;
-      const py::object answer = progress(iteration_dict(it));
-      if (answer.is_none()) return true;
-      const int truth = PyObject_IsTrue(answer.ptr());
-      if (truth < 0) throw py::error_already_set();
-      return truth == 1;
-    };
-  }
-  py::gil_scoped_release nogil;
-  m.run(observer);
+  run_interruptible(m, [&progress](const IterationStats& it) {
+    if (progress.is_none()) return true;
+    const py::object answer = progress(iteration_dict(it));
+    if (answer.is_none()) return true;
+    const int truth = PyObject_IsTrue(answer.ptr());
+    if (truth < 0) throw py::error_already_set();
+    return truth == 1;
+  });
 }
 
 py::object array_attr(const Result& r, const char* name) { return r.arrays[name]; }
@@ -178,6 +178,7 @@ Options (keywords; all optional):
   gpu_memory_mib=None    device-memory budget of the Vulkan backend (--gpu-memory)
   segment_markers=None   (s,) int: a marker per input segment, carried to its subsegments
   vertex_markers=None    (n,) int: a marker per input vertex
+  vertex_attributes=None (n, k) float: attributes per input vertex, interpolated linearly at Steiner points
 Input arrays: vertices (n, 2); segments (s, 2) of 0-based vertex ids, or None for a point set (the convex hull
 is meshed); holes (h, 2); regions (k, 4) of x, y, attribute, max_area, or (k, 3) without max_area.
 Bad input raises gdmr.InputError (a ValueError) with the message the gdmr CLI prints; bad options and
@@ -229,9 +230,12 @@ PYBIND11_MODULE(gdmr, m) {
       .def_property_readonly("segments", [](const Result& r) { return array_attr(r, "segments"); },
                              "(k, 2) uint32: the subsegments (input segments as split by refinement)")
       .def_property_readonly("segment_markers", [](const Result& r) { return array_attr(r, "segment_markers"); },
-                             "(k,) int32: each subsegment's input segment marker")
+                             "(k,) int32: each subsegment's marker (its segment's, or 1 on the boundary if that is 0)")
       .def_property_readonly("vertex_markers", [](const Result& r) { return array_attr(r, "vertex_markers"); },
-                             "(n,) int32: input marker, or the segment's marker for a Steiner point on it, else 0")
+                             "(n,) int32: Triangle's boundary markers (input marker, else a marked segment's, "
+                             "else 1 on the boundary, else 0)")
+      .def_property_readonly("vertex_attributes", [](const Result& r) { return array_attr(r, "vertex_attributes"); },
+                             "(n, k) float64: the input's vertex attributes, interpolated at Steiner points")
       .def_property_readonly("triangle_attributes",
                              [](const Result& r) { return array_attr(r, "triangle_attributes"); },
                              "(m,) float64: the region attribute of each triangle (0 outside every region)")
@@ -312,6 +316,7 @@ PYBIND11_MODULE(gdmr, m) {
          "to stop; check=True runs the independent checker into Result.check.\n" +
          std::string(kOptionsDoc)).c_str());
 
+  add_triangulate(m);
   m.def("backend_names", &backend_names, "The names backend= accepts.");
   m.def("list_devices", &list_devices_text, "The Vulkan devices, and whether gdmr can use each (gdmr --list-devices).");
 }

@@ -49,7 +49,8 @@ std::vector<T> table(const py::object& o, const char* name, py::ssize_t min_cols
 }  // namespace
 
 Pslg pslg_from_python(const py::object& vertices, const py::object& segments, const py::object& holes,
-                      const py::object& regions, const py::object& segment_markers, const py::object& vertex_markers) {
+                      const py::object& regions, const py::object& segment_markers, const py::object& vertex_markers,
+                      const py::object& vertex_attributes) {
   const std::vector<double> v = table<double>(vertices, "vertices", 2, 2, "an (n, 2) array of x, y");
   const std::vector<int64_t> s = table<int64_t>(segments, "segments", 2, 2, "an (s, 2) array of vertex ids");
   const std::vector<double> h = table<double>(holes, "holes", 2, 2, "an (h, 2) array of x, y");
@@ -64,6 +65,9 @@ Pslg pslg_from_python(const py::object& vertices, const py::object& segments, co
   }
   const std::vector<int> sm = table<int>(segment_markers, "segment_markers", 0, 0, "a vector, one per segment");
   const std::vector<int> vm = table<int>(vertex_markers, "vertex_markers", 0, 0, "a vector, one per vertex");
+  py::ssize_t na = 0;
+  const std::vector<double> va = table<double>(vertex_attributes, "vertex_attributes", 1, 1 << 20,
+                                               "an (n, k) array, k attributes per vertex", &na);
   PslgArrays a;
   a.vertices = v;
   a.segments = s;
@@ -71,6 +75,8 @@ Pslg pslg_from_python(const py::object& vertices, const py::object& segments, co
   a.regions = r;
   a.segment_markers = sm;
   a.vertex_markers = vm;
+  a.vertex_attributes = va;
+  a.num_vertex_attributes = va.empty() ? 0 : static_cast<int>(na);
   return pslg_from_arrays(a);
 }
 
@@ -111,6 +117,7 @@ py::dict mesh_to_python(MeshArrays&& a) {
   d["segment_markers"] = to_numpy(std::move(sm), {ns});
   d["vertex_markers"] = to_numpy(std::move(vm), {nv});
   d["triangle_attributes"] = to_numpy(std::move(a.triangle_attributes), {nt});
+  d["vertex_attributes"] = to_numpy(std::move(a.vertex_attributes), {nv, a.num_vertex_attributes});
   d["num_input_vertices"] = a.num_input_vertices;
   return d;
 }

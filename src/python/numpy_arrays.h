@@ -16,9 +16,11 @@ namespace py = pybind11;
 
 // The arrays of gdmr.refine / gdmr.Mesher / gdmr.Input, any of them None except vertices. Shapes: vertices (n, 2),
 // segments (s, 2) of integers, holes (h, 2), regions (k, 4) as x, y, attribute, max_area or (k, 3) without the
-// area, vertex_markers (n,), segment_markers (s,). A wrong shape or dtype raises gdmr.InputError.
+// area, vertex_markers (n,), segment_markers (s,), vertex_attributes (n, k) (interpolated at Steiner points).
+// A wrong shape or dtype raises gdmr.InputError.
 Pslg pslg_from_python(const py::object& vertices, const py::object& segments, const py::object& holes,
-                      const py::object& regions, const py::object& segment_markers, const py::object& vertex_markers);
+                      const py::object& regions, const py::object& segment_markers, const py::object& vertex_markers,
+                      const py::object& vertex_attributes = py::none());
 
 // A Pslg's items as numpy arrays (dict keys as the arguments above), for gdmr.Input's properties.
 py::dict pslg_to_python(const Pslg& p);
@@ -32,7 +34,8 @@ py::array_t<T> to_numpy(std::vector<T>&& v, std::vector<py::ssize_t> shape) {
 }
 
 // The mesh as gdmr.Result's arrays: vertices (n, 2) float64, triangles (m, 3) uint32, neighbours (m, 3) int32,
-// segments (k, 2) uint32, segment_markers (k,) int32, vertex_markers (n,) int32, triangle_attributes (m,) float64.
+// segments (k, 2) uint32, segment_markers (k,) int32, vertex_markers (n,) int32, triangle_attributes (m,) float64,
+// vertex_attributes (n, k) float64 (k = 0 when the input had none).
 py::dict mesh_to_python(MeshArrays&& a);
 
 }  // namespace gdmr::python

@@ -38,8 +38,10 @@ add_custom_target(gdmr_viewer_shaders DEPENDS ${viewer_shader_headers})
 
 # --- the program ---------------------------------------------------------------------------------------------
 file(GLOB GDMR_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-# The viewer accepts every switch the CLI does, parsed by the CLI's own parser (one definition of the syntax).
-add_executable(gdmr-viewer ${GDMR_VIEWER_SOURCES} ${PROJECT_SOURCE_DIR}/src/cli/cli_options.cpp)
+# The viewer accepts every switch the CLI does, parsed by the CLI's own parser (one definition of the syntax),
+# whose switch letters are the API's (api/triangle_switches.cpp).
+add_executable(gdmr-viewer ${GDMR_VIEWER_SOURCES} ${PROJECT_SOURCE_DIR}/src/cli/cli_options.cpp
+                           ${PROJECT_SOURCE_DIR}/src/engine/api/triangle_switches.cpp)
 add_dependencies(gdmr-viewer gdmr_viewer_shaders)
 target_include_directories(gdmr-viewer PRIVATE ${viewer_shader_out} ${PROJECT_SOURCE_DIR}/src/cli)
 target_link_libraries(gdmr-viewer PRIVATE gdmr_vulkan gdmr_engine glfw PkgConfig::IMGUI PkgConfig::STB)

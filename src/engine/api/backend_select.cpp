@@ -1,6 +1,7 @@
 #include "api/backend_select.h"
 
 #include <cstdio>
+#include <filesystem>
 
 #ifdef GDMR_HAVE_VULKAN
 #include "backends/vulkan/vk_backend.h"
@@ -59,6 +60,38 @@ std::unique_ptr<Backend> make_cuda(const BackendRequest& req, std::string& why_n
 #endif
 }
 
+// Whether this machine can have a hardware GPU at all, decided from device nodes without loading any driver:
+// on Linux every GPU a Vulkan or CUDA driver can use shows up as a DRM render node (/dev/dri/renderD*) or, for
+// NVIDIA's driver, /dev/nvidia<N>. Without either, `auto` takes the CPU backend at once (well under a
+// millisecond) instead of paying the 0.5-1 s of loading the Vulkan drivers and the CUDA runtime to find none.
+// Elsewhere (no /dev) the drivers are asked.
+bool may_have_gpu() {
+#ifdef __linux__
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (const char* dir : {"/dev/dri", "/dev"}) {
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+      const std::string n = it->path().filename().string();
+      if (n.rfind("renderD", 0) == 0) return true;
+      if (n.size() > 6 && n.rfind("nvidia", 0) == 0 && n[6] >= '0' && n[6] <= '9') return true;
+    }
+    ec.clear();
+  }
+  return false;
+#else
+  return true;
+#endif
+}
+
+#ifdef GDMR_HAVE_VULKAN
+// A usable hardware Vulkan device, asked of the loader without creating a device or compiling a pipeline.
+bool has_hardware_vulkan_device() {
+  for (const VkDeviceInfo& d : VkContext::list_devices())
+    if (d.suitable && d.type != VK_PHYSICAL_DEVICE_TYPE_CPU) return true;
+  return false;
+}
+#endif
+
 }  // namespace
 
 std::unique_ptr<Backend> make_backend(const BackendRequest& req, std::string& why_not) {
@@ -67,8 +100,13 @@ std::unique_ptr<Backend> make_backend(const BackendRequest& req, std::string& wh
   if (req.name == "vulkan") return make_vulkan(req, false, why_not);
   if (req.name == "cuda") return make_cuda(req, why_not);
   if (req.name == "auto") {
+    // A CPU Vulkan implementation (lavapipe) is never taken here: it is slower than the cpu backend.
+    if (!may_have_gpu()) return make_cpu_backend();
     std::string a, b;
-    if (auto v = make_vulkan(req, true, a)) return v;
+#ifdef GDMR_HAVE_VULKAN
+    if (has_hardware_vulkan_device())
+      if (auto v = make_vulkan(req, true, a)) return v;
+#endif
     if (auto c = make_cuda(req, b)) return c;
     return make_cpu_backend();
   }

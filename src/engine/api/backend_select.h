@@ -21,7 +21,9 @@ const std::vector<std::string>& backend_names();
 
 // Creates the requested backend. "auto" takes a hardware GPU through Vulkan when there is one, else CUDA, else the
 // serial CPU reference (a CPU Vulkan implementation such as lavapipe is skipped by auto, but used when asked for
-// by name). Returns nullptr with the reason in why_not when the named backend cannot be had.
+// by name). auto decides without loading any driver when the machine has no GPU device node (Linux: no
+// /dev/dri/renderD*, no /dev/nvidia<N>), in well under a millisecond, and otherwise asks the Vulkan loader for a
+// hardware device before creating one. Returns nullptr with the reason in why_not when the named backend cannot be had.
 std::unique_ptr<Backend> make_backend(const BackendRequest& req, std::string& why_not);
 
 // Per-pass GPU times of a backend that records them (empty otherwise), as "name ms dispatches" lines.

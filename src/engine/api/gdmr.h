@@ -8,4 +8,5 @@
 #include "api/mesh_arrays.h"
 #include "api/mesh_options.h"
 #include "api/mesher.h"
+#include "api/triangle_switches.h"
 #include "core/error.h"

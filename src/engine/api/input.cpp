@@ -44,8 +44,19 @@ Pslg pslg_from_arrays(const PslgArrays& a) {
   require_one_each(a.vertex_markers, n, "vertex_markers", "vertices");
   require_one_each(a.segment_markers, ns, "segment_markers", "segments");
 
+  const int na = a.vertex_attributes.empty() ? 0 : a.num_vertex_attributes;
+  if (na < 0 || (na == 0 && !a.vertex_attributes.empty()) || a.vertex_attributes.size() != n * size_t(na))
+    bad_array("vertex_attributes has " + std::to_string(a.vertex_attributes.size()) + " numbers for " +
+              std::to_string(n) + " vertices with " + std::to_string(a.num_vertex_attributes) + " attributes each");
+
   Pslg p;
-  p.first_index = 0;  // messages name items by their 0-based index
+  p.first_index = 0;
+  p.num_point_attrs = na;
+  if (na > 0) {
+    p.point_attrs.resize(n);
+    for (size_t i = 0; i < n; ++i)
+      p.point_attrs[i].assign(a.vertex_attributes.begin() + i * na, a.vertex_attributes.begin() + (i + 1) * na);
+  }  // messages name items by their 0-based index
   p.has_segments_section = ns > 0;
   p.points.resize(n);
   p.point_markers.assign(n, 0);

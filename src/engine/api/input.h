@@ -18,6 +18,10 @@ struct PslgArrays {
   std::span<const int> segment_markers;      // one per segment, or empty (all 0)
   std::span<const double> holes;             // x, y per hole
   std::span<const double> regions;           // x, y, attribute, max_area per region (max_area <= 0: no bound)
+  // num_vertex_attributes values per vertex (row-major), or empty: Triangle's .node attributes, interpolated
+  // at Steiner points (MeshArrays::vertex_attributes).
+  std::span<const double> vertex_attributes;
+  int num_vertex_attributes = 0;
 };
 
 // Copies the arrays into a Pslg. Without segments it is a point set, triangulated over its convex hull (as a

@@ -1,6 +1,7 @@
 #include "api/mesh_arrays.h"
 
-#include "io/triangle_writer.h"
+#include "io/boundary_markers.h"
+#include "io/vertex_attributes.h"
 
 namespace gdmr {
 
@@ -23,16 +24,19 @@ uint64_t count_subsegments(const Mesh& m) {
   return n;
 }
 
-MeshArrays mesh_arrays(const Mesh& m, const Pslg* input) {
+MeshArrays mesh_arrays(const Mesh& m, const Pslg* input, const Mesh* initial) {
   MeshArrays a;
   const uint32_t nv = m.num_vertices(), nt = m.num_triangles();
   a.num_input_vertices = m.num_input_vertices;
   a.vertices.resize(2 * size_t(nv));
-  a.vertex_markers.resize(nv);
+  a.vertex_markers = vertex_markers(m, input);
+  if (input && input->num_point_attrs > 0) {
+    a.num_vertex_attributes = input->num_point_attrs;
+    a.vertex_attributes = vertex_attributes(m, *input, initial);
+  }
   for (uint32_t v = 0; v < nv; ++v) {
     a.vertices[2 * v] = m.points[v].x;
     a.vertices[2 * v + 1] = m.points[v].y;
-    a.vertex_markers[v] = vertex_marker(m, input, v);
   }
   a.triangles = m.tri_v;
   a.neighbours.resize(3 * size_t(nt));
@@ -52,8 +56,7 @@ MeshArrays mesh_arrays(const Mesh& m, const Pslg* input) {
       if (!is_subsegment_once(m, ref)) continue;
       a.segments.push_back(m.org(ref));
       a.segments.push_back(m.dst(ref));
-      const uint32_t s = m.seg(ref);
-      a.segment_markers.push_back(s < m.segments.size() ? m.segments[s].marker : 0);
+      a.segment_markers.push_back(edge_marker(m, ref));
     }
   return a;
 }

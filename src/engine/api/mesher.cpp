@@ -29,6 +29,7 @@ struct Mesher::State {
   Pslg input;
   std::unique_ptr<Backend> backend;
   InitialTriangulation init;
+  Mesh initial;  // a copy of the initial mesh when the input has vertex attributes (their interpolation needs it)
   // The Refiner holds references to *backend and init.mesh: State lives on the heap and never moves.
   std::optional<Refiner> refiner;
   RefineReport no_refinement;  // the report when refinement was not asked for
@@ -76,6 +77,7 @@ Mesher::Mesher(Pslg input, const MeshOptions& opt) : s_(std::make_unique<State>(
   s.base.domain_area = s.init.domain_area;
 
   s.no_refinement.stop_message = "no refinement requested";
+  if (s.input.num_point_attrs > 0) s.initial = s.init.mesh;
   if (opt.refines()) {
     s.refine_start = Clock::now();
     s.refiner.emplace(*s.backend, s.init.mesh, s.ropt);  // uploads the mesh to a GPU backend
@@ -123,7 +125,7 @@ const Mesh& Mesher::mesh() {
 
 MeshArrays Mesher::arrays() {
   const Mesh& m = mesh();
-  return mesh_arrays(m, &s_->input);
+  return mesh_arrays(m, &s_->input, s_->initial.num_triangles() ? &s_->initial : nullptr);
 }
 
 MeshStats Mesher::stats() {

@@ -6,6 +6,7 @@
 #include <map>
 #include <vector>
 
+#include "io/boundary_markers.h"
 #include "io/triangle_writer.h"
 
 namespace gdmr {
@@ -43,7 +44,7 @@ bool subsegment_once(const Mesh& m, uint32_t e) {
 std::vector<Group> line_groups(const Mesh& m) {
   std::map<int, std::vector<uint32_t>> by_marker;
   for (uint32_t e = 0; e < 4 * m.num_triangles(); ++e)
-    if ((e & 3) != 3 && subsegment_once(m, e)) by_marker[m.segments[m.seg(e)].marker].push_back(e);
+    if ((e & 3) != 3 && subsegment_once(m, e)) by_marker[edge_marker(m, e)].push_back(e);
   int next_tag = 1;
   for (const auto& [marker, _] : by_marker) next_tag = std::max(next_tag, marker + 1);
   std::vector<Group> groups;
@@ -90,7 +91,27 @@ void entity_box(TextFile& f, const Box& b) {
   f.num(b.lo[0]).put(' ').num(b.lo[1]).put(" 0 ").num(b.hi[0]).put(' ').num(b.hi[1]).put(" 0");
 }
 
-void write_41(TextFile& f, const Mesh& m, const std::vector<Group>& lines, const std::vector<Group>& tris) {
+// -o2: a line is gmsh type 8 (ends, then the midpoint), a triangle type 9 (corners, then the midpoints of edges
+// 01, 12, 20); otherwise types 1 and 2.
+void line_nodes(TextFile& f, const Mesh& m, const SecondOrderNodes* so, uint32_t e) {
+  f.put(' ').num(uint64_t(m.org(e)) + 1).put(' ').num(uint64_t(m.dst(e)) + 1);
+  if (so) f.put(' ').num(uint64_t(so->on_edge(GDMR_EDGE_TRI(e), GDMR_EDGE_IDX(e))) + 1);
+  f.put('\n');
+}
+
+void triangle_nodes(TextFile& f, const Mesh& m, const SecondOrderNodes* so, uint32_t t) {
+  for (int k = 0; k < 3; ++k) f.put(' ').num(uint64_t(m.v(t, k)) + 1);
+  if (so)
+    for (uint32_t i = 0; i < 3; ++i) f.put(' ').num(uint64_t(so->on_edge(t, i)) + 1);
+  f.put('\n');
+}
+
+Vec2 node_point(const Mesh& m, const SecondOrderNodes* so, uint64_t v) {
+  return v < m.num_vertices() ? m.points[v] : so->points[v - m.num_vertices()];
+}
+
+void write_41(TextFile& f, const Mesh& m, const SecondOrderNodes* so, const std::vector<Group>& lines,
+              const std::vector<Group>& tris) {
   f.put("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
   physical_names(f, lines, tris);
   // Entities: no points, one curve per 1D group, one surface per 2D group, each with its one physical tag and
@@ -108,11 +129,11 @@ void write_41(TextFile& f, const Mesh& m, const std::vector<Group>& lines, const
   }
   f.put("$EndEntities\n");
 
-  const uint32_t nv = m.num_vertices();
+  const uint64_t nv = m.num_vertices() + (so ? so->points.size() : 0);
   f.put("$Nodes\n1 ").num(nv).put(" 1 ").num(nv).put('\n');
   f.put("2 1 0 ").num(nv).put('\n');
-  for (uint32_t v = 0; v < nv; ++v) f.num(uint64_t(v) + 1).put('\n');
-  for (uint32_t v = 0; v < nv; ++v) coordinates(f, m.points[v]), f.put('\n');
+  for (uint64_t v = 0; v < nv; ++v) f.num(v + 1).put('\n');
+  for (uint64_t v = 0; v < nv; ++v) coordinates(f, node_point(m, so, v)), f.put('\n');
   f.put("$EndNodes\n");
 
   uint64_t nlines = 0;
@@ -121,29 +142,31 @@ void write_41(TextFile& f, const Mesh& m, const std::vector<Group>& lines, const
   f.put("$Elements\n").num(lines.size() + tris.size()).put(' ').num(total).put(" 1 ").num(total).put('\n');
   uint64_t tag = 1;
   for (size_t i = 0; i < lines.size(); ++i) {
-    f.put("1 ").num(i + 1).put(" 1 ").num(lines[i].items.size()).put('\n');
-    for (uint32_t e : lines[i].items)
-      f.num(tag++).put(' ').num(uint64_t(m.org(e)) + 1).put(' ').num(uint64_t(m.dst(e)) + 1).put('\n');
+    f.put("1 ").num(i + 1).put(so ? " 8 " : " 1 ").num(lines[i].items.size()).put('\n');
+    for (uint32_t e : lines[i].items) {
+      f.num(tag++);
+      line_nodes(f, m, so, e);
+    }
   }
   for (size_t i = 0; i < tris.size(); ++i) {
-    f.put("2 ").num(i + 1).put(" 2 ").num(tris[i].items.size()).put('\n');
+    f.put("2 ").num(i + 1).put(so ? " 9 " : " 2 ").num(tris[i].items.size()).put('\n');
     for (uint32_t t : tris[i].items) {
       f.num(tag++);
-      for (int k = 0; k < 3; ++k) f.put(' ').num(uint64_t(m.v(t, k)) + 1);
-      f.put('\n');
+      triangle_nodes(f, m, so, t);
     }
   }
   f.put("$EndElements\n");
 }
 
-void write_22(TextFile& f, const Mesh& m, const std::vector<Group>& lines, const std::vector<Group>& tris) {
+void write_22(TextFile& f, const Mesh& m, const SecondOrderNodes* so, const std::vector<Group>& lines,
+              const std::vector<Group>& tris) {
   f.put("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n");
   physical_names(f, lines, tris);
-  const uint32_t nv = m.num_vertices();
+  const uint64_t nv = m.num_vertices() + (so ? so->points.size() : 0);
   f.put("$Nodes\n").num(nv).put('\n');
-  for (uint32_t v = 0; v < nv; ++v) {
-    f.num(uint64_t(v) + 1).put(' ');
-    coordinates(f, m.points[v]);
+  for (uint64_t v = 0; v < nv; ++v) {
+    f.num(v + 1).put(' ');
+    coordinates(f, node_point(m, so, v));
     f.put('\n');
   }
   f.put("$EndNodes\n");
@@ -154,27 +177,26 @@ void write_22(TextFile& f, const Mesh& m, const std::vector<Group>& lines, const
   // Each element: tag, type, 2 tags (physical group, elementary entity), nodes.
   for (size_t i = 0; i < lines.size(); ++i)
     for (uint32_t e : lines[i].items) {
-      f.num(tag++).put(" 1 2 ").num(lines[i].tag).put(' ').num(i + 1);
-      f.put(' ').num(uint64_t(m.org(e)) + 1).put(' ').num(uint64_t(m.dst(e)) + 1).put('\n');
+      f.num(tag++).put(so ? " 8 2 " : " 1 2 ").num(lines[i].tag).put(' ').num(i + 1);
+      line_nodes(f, m, so, e);
     }
   for (size_t i = 0; i < tris.size(); ++i)
     for (uint32_t t : tris[i].items) {
-      f.num(tag++).put(" 2 2 ").num(tris[i].tag).put(' ').num(i + 1);
-      for (int k = 0; k < 3; ++k) f.put(' ').num(uint64_t(m.v(t, k)) + 1);
-      f.put('\n');
+      f.num(tag++).put(so ? " 9 2 " : " 2 2 ").num(tris[i].tag).put(' ').num(i + 1);
+      triangle_nodes(f, m, so, t);
     }
   f.put("$EndElements\n");
 }
 
 }  // namespace
 
-void write_msh(const std::string& path, const Mesh& m, MshVersion version) {
+void write_msh(const std::string& path, const Mesh& m, MshVersion version, const SecondOrderNodes* so) {
   const std::vector<Group> lines = line_groups(m), tris = triangle_groups(m);
   TextFile f(path);
   if (version == MshVersion::k41)
-    write_41(f, m, lines, tris);
+    write_41(f, m, so, lines, tris);
   else
-    write_22(f, m, lines, tris);
+    write_22(f, m, so, lines, tris);
   f.close();
 }
 

@@ -1,5 +1,7 @@
 #include "io/svg_writer.h"
 
+#include <zlib.h>
+
 #include <algorithm>
 #include <array>
 #include <cerrno>
@@ -7,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <stdexcept>
 #include <vector>
 
 #include "core/error.h"
@@ -356,17 +359,6 @@ uint32_t crc32(const uint8_t* p, size_t n, uint32_t crc = 0) {
   return ~crc;
 }
 
-uint32_t adler32(const uint8_t* p, size_t n) {
-  uint32_t a = 1, b = 0;
-  while (n > 0) {
-    const size_t k = std::min<size_t>(n, 5552);  // the longest run before b can overflow 32 bits
-    for (size_t i = 0; i < k; ++i) a += p[i], b += a;
-    a %= 65521, b %= 65521;
-    p += k, n -= k;
-  }
-  return (b << 16) | a;
-}
-
 void be32(std::vector<uint8_t>& o, uint32_t v) {
   o.insert(o.end(), {uint8_t(v >> 24), uint8_t(v >> 16), uint8_t(v >> 8), uint8_t(v)});
 }
@@ -397,18 +389,13 @@ std::vector<uint8_t> encode_png(const Image& img, const std::vector<Rgb>& pal) {
     raw.push_back(0);
     raw.insert(raw.end(), img.px.begin() + size_t(y) * img.w, img.px.begin() + size_t(y + 1) * img.w);
   }
-  // zlib stream of stored (uncompressed) deflate blocks of at most 65535 bytes.
-  std::vector<uint8_t> z = {0x78, 0x01};
-  z.reserve(raw.size() + raw.size() / 65535 * 5 + 16);
-  size_t pos = 0;
-  do {
-    const size_t n = std::min<size_t>(65535, raw.size() - pos);
-    const bool last = pos + n == raw.size();
-    z.insert(z.end(), {uint8_t(last ? 1 : 0), uint8_t(n), uint8_t(n >> 8), uint8_t(~n), uint8_t(~n >> 8)});
-    z.insert(z.end(), raw.begin() + pos, raw.begin() + pos + n);
-    pos += n;
-  } while (pos < raw.size());
-  be32(z, adler32(raw.data(), raw.size()));
+  // Deflate through zlib. The default level: a picture is written once and the palette image (flat colours,
+  // long runs) shrinks a lot, e.g. Lake Superior's 1600 px picture from 1.37 MB (stored blocks) to tens of kB.
+  uLongf len = compressBound(static_cast<uLong>(raw.size()));
+  std::vector<uint8_t> z(len);
+  if (compress2(z.data(), &len, raw.data(), static_cast<uLong>(raw.size()), Z_DEFAULT_COMPRESSION) != Z_OK)
+    throw std::runtime_error("zlib compression of the PNG failed");
+  z.resize(len);
   chunk(out, "IDAT", z);
   chunk(out, "IEND", {});
   return out;

@@ -1,8 +1,8 @@
 // Pictures of a mesh: triangles filled by their smallest angle, thin edges, input segments thick black, a legend
 // for the colour ramp. Two renderings of the same picture:
 //   write_svg  vector output, for papers and zooming into small meshes;
-//   write_png  a built-in software rasteriser writing an 8-bit palette PNG with no library at all (stored
-//              deflate blocks, CRC32, Adler32 done here), so millions of triangles still give a small, fast file.
+//   write_png  a built-in software rasteriser writing an 8-bit palette PNG (zlib-compressed, CRC32 done here),
+//              so millions of triangles still give a small, fast file.
 // The y axis points up (the picture is flipped relative to SVG/PNG pixel rows).
 #pragma once
 #include <cstdint>

@@ -6,6 +6,8 @@
 
 #include "core/error.h"
 #include "core/geometry.h"
+#include "io/boundary_markers.h"
+#include "io/vertex_attributes.h"
 
 namespace gdmr {
 
@@ -55,35 +57,9 @@ void TextFile::close() {
   if (bad) throw InputError(path_ + ": write failed: " + std::strerror(errno));
 }
 
-// ---- markers and attributes ----------------------------------------------------------------------------------
-
-int vertex_marker(const Mesh& m, const Pslg* input, uint32_t v) {
-  const uint32_t k = m.vert_kind[v];
-  if (k == GDMR_VERT_INPUT || v < m.num_input_vertices) {
-    return input && v < input->point_markers.size() ? input->point_markers[v] : 0;
-  }
-  if (k != GDMR_VERT_FREE && k < m.segments.size()) return m.segments[k].marker;
-  return 0;
-}
+// ---- the files -------------------------------------------------------------------------------------------------
 
 namespace {
-
-double input_attr(const Pslg& in, uint32_t v, int j) {
-  if (v >= in.point_attrs.size() || j >= static_cast<int>(in.point_attrs[v].size())) return 0;
-  return in.point_attrs[v][j];
-}
-
-// Attribute j of vertex v (see the header for the rule).
-double vertex_attr(const Mesh& m, const Pslg& in, uint32_t v, int j) {
-  const uint32_t k = m.vert_kind[v];
-  if (k == GDMR_VERT_INPUT || v < m.num_input_vertices) return input_attr(in, v, j);
-  if (k == GDMR_VERT_FREE || k >= m.segments.size()) return 0;
-  const Segment& s = m.segments[k];
-  const Vec2 a = m.points[s.a], b = m.points[s.b], p = m.points[v];
-  const double len2 = dist2(a, b);
-  const double t = len2 > 0 ? std::clamp(dot(p - a, b - a) / len2, 0.0, 1.0) : 0.0;
-  return (1 - t) * input_attr(in, s.a, j) + t * input_attr(in, s.b, j);
-}
 
 // Each edge once: the side with the smaller reference speaks for a shared edge. A subsegment whose twin does
 // not carry the segment (it should) is still written once, from the side that has it.
@@ -98,32 +74,70 @@ bool is_subsegment_once(const Mesh& m, uint32_t ref) {
   return tw == GDMR_NONE || ref < tw || m.seg(tw) == GDMR_NONE;
 }
 
-int segment_marker(const Mesh& m, uint32_t s) { return s < m.segments.size() ? m.segments[s].marker : 0; }
+// Output number of every vertex: v + first, or with -j the rank among the used vertices (-1: not written).
+std::vector<int64_t> vertex_numbers(const Mesh& m, int first, bool jettison) {
+  std::vector<int64_t> id(m.num_vertices());
+  if (!jettison) {
+    for (uint32_t v = 0; v < m.num_vertices(); ++v) id[v] = int64_t(v) + first;
+    return id;
+  }
+  std::vector<char> used(m.num_vertices(), 0);
+  for (uint32_t x : m.tri_v) used[x] = 1;
+  int64_t next = first;
+  for (uint32_t v = 0; v < m.num_vertices(); ++v) id[v] = used[v] ? next++ : -1;
+  return id;
+}
+
+struct Numbering {
+  std::vector<int64_t> vertex;  // output number per vertex
+  int64_t first_midpoint = 0;   // -o2: output number of midpoint node 0
+  const SecondOrderNodes* so = nullptr;
+  int first = 1;                // first triangle / edge / segment number
+  bool markers = true;          // -B clears
+};
 
 void put_comment(TextFile& f, const std::string& comment) {
   if (!comment.empty()) f.put("# ").put(comment).put('\n');
 }
 
-void write_node(const std::string& path, const Mesh& m, const Pslg& in, int first, const std::string& comment) {
+void write_node(const std::string& path, const Mesh& m, const Pslg& in, const Numbering& nb,
+                const std::vector<double>& attrs, const std::string& comment) {
   TextFile f(path);
   const int na = in.num_point_attrs;
-  f.num(m.num_vertices()).put(" 2 ").num(na).put(" 1\n");
+  uint64_t written = 0;
+  for (int64_t id : nb.vertex) written += id >= 0;
+  if (nb.so) written += nb.so->points.size();
+  const std::vector<int> marker = nb.markers ? vertex_markers(m, &in) : std::vector<int>();
+  f.num(written).put(" 2 ").num(na).put(nb.markers ? " 1\n" : " 0\n");
   put_comment(f, comment);
   for (uint32_t v = 0; v < m.num_vertices(); ++v) {
-    f.num(int64_t(v) + first).put(' ').num(m.points[v].x).put(' ').num(m.points[v].y);
-    for (int j = 0; j < na; ++j) f.put(' ').num(vertex_attr(m, in, v, j));
-    f.put(' ').num(vertex_marker(m, &in, v)).put('\n');
+    if (nb.vertex[v] < 0) continue;
+    f.num(nb.vertex[v]).put(' ').num(m.points[v].x).put(' ').num(m.points[v].y);
+    for (int j = 0; j < na; ++j) f.put(' ').num(attrs[size_t(v) * na + j]);
+    if (nb.markers) f.put(' ').num(marker[v]);
+    f.put('\n');
+  }
+  if (nb.so) {
+    const std::vector<double> mid = midpoint_attributes(m, *nb.so, attrs, na);
+    for (size_t i = 0; i < nb.so->points.size(); ++i) {
+      f.num(nb.first_midpoint + int64_t(i)).put(' ').num(nb.so->points[i].x).put(' ').num(nb.so->points[i].y);
+      for (int j = 0; j < na; ++j) f.put(' ').num(mid[i * na + j]);
+      if (nb.markers) f.put(' ').num(edge_marker(m, nb.so->edge[i]));
+      f.put('\n');
+    }
   }
   f.close();
 }
 
-void write_ele(const std::string& path, const Mesh& m, int first, bool attrs, const std::string& comment) {
+void write_ele(const std::string& path, const Mesh& m, const Numbering& nb, bool attrs, const std::string& comment) {
   TextFile f(path);
-  f.num(m.num_triangles()).put(" 3 ").num(attrs ? 1 : 0).put('\n');
+  f.num(m.num_triangles()).put(nb.so ? " 6 " : " 3 ").num(attrs ? 1 : 0).put('\n');
   put_comment(f, comment);
   for (uint32_t t = 0; t < m.num_triangles(); ++t) {
-    f.num(int64_t(t) + first);
-    for (int i = 0; i < 3; ++i) f.put(' ').num(int64_t(m.tri_v[3 * t + i]) + first);
+    f.num(int64_t(t) + nb.first);
+    for (int i = 0; i < 3; ++i) f.put(' ').num(nb.vertex[m.tri_v[3 * t + i]]);
+    if (nb.so)
+      for (int j = 0; j < 3; ++j) f.put(' ').num(nb.first_midpoint + (nb.so->opposite[3 * t + j] - nb.so->first));
     if (attrs) {
       const uint32_t r = m.tri_region[t];
       f.put(' ').num(r < m.regions.size() ? m.regions[r].attribute : 0.0);
@@ -133,19 +147,21 @@ void write_ele(const std::string& path, const Mesh& m, int first, bool attrs, co
   f.close();
 }
 
-void write_poly(const std::string& path, const Mesh& m, const Pslg& in, int first) {
+void write_poly(const std::string& path, const Mesh& m, const Pslg& in, const Numbering& nb) {
+  const int first = nb.first;
   uint64_t nsub = 0;
   for (uint32_t r = 0; r < 4 * m.num_triangles(); ++r)
     if ((r & 3) != 3 && is_subsegment_once(m, r)) ++nsub;
   TextFile f(path);
   // Vertices live in the .node file, as in Triangle's output .poly.
-  f.put("0 2 ").num(in.num_point_attrs).put(" 1\n");
-  f.num(nsub).put(" 1\n");
+  f.put("0 2 ").num(in.num_point_attrs).put(nb.markers ? " 1\n" : " 0\n");
+  f.num(nsub).put(nb.markers ? " 1\n" : " 0\n");
   uint64_t k = 0;
   for (uint32_t r = 0; r < 4 * m.num_triangles(); ++r) {
     if ((r & 3) == 3 || !is_subsegment_once(m, r)) continue;
-    f.num(int64_t(k++) + first).put(' ').num(int64_t(m.org(r)) + first).put(' ').num(int64_t(m.dst(r)) + first);
-    f.put(' ').num(segment_marker(m, m.seg(r))).put('\n');
+    f.num(int64_t(k++) + first).put(' ').num(nb.vertex[m.org(r)]).put(' ').num(nb.vertex[m.dst(r)]);
+    if (nb.markers) f.put(' ').num(edge_marker(m, r));
+    f.put('\n');
   }
   f.num(in.holes.size()).put('\n');
   for (size_t h = 0; h < in.holes.size(); ++h)
@@ -161,21 +177,18 @@ void write_poly(const std::string& path, const Mesh& m, const Pslg& in, int firs
   f.close();
 }
 
-void write_edge(const std::string& path, const Mesh& m, int first) {
+void write_edge(const std::string& path, const Mesh& m, const Numbering& nb) {
   uint64_t n = 0;
   for (uint32_t r = 0; r < 4 * m.num_triangles(); ++r)
     if ((r & 3) != 3 && first_side(m, r)) ++n;
   TextFile f(path);
-  f.num(n).put(" 1\n");
+  f.num(n).put(nb.markers ? " 1\n" : " 0\n");
   uint64_t k = 0;
   for (uint32_t r = 0; r < 4 * m.num_triangles(); ++r) {
     if ((r & 3) == 3 || !first_side(m, r)) continue;
-    // A subsegment edge may be seen from its side without the segment id; look at both sides.
-    uint32_t s = m.seg(r);
-    if (s == GDMR_NONE && m.twin(r) != GDMR_NONE) s = m.seg(m.twin(r));
-    const int marker = s != GDMR_NONE ? segment_marker(m, s) : (m.twin(r) == GDMR_NONE ? 1 : 0);
-    f.num(int64_t(k++) + first).put(' ').num(int64_t(m.org(r)) + first).put(' ').num(int64_t(m.dst(r)) + first);
-    f.put(' ').num(marker).put('\n');
+    f.num(int64_t(k++) + nb.first).put(' ').num(nb.vertex[m.org(r)]).put(' ').num(nb.vertex[m.dst(r)]);
+    if (nb.markers) f.put(' ').num(edge_marker(m, r));
+    f.put('\n');
   }
   f.close();
 }
@@ -199,13 +212,24 @@ void write_neigh(const std::string& path, const Mesh& m, int first) {
 
 std::vector<std::string> write_triangle_files(const std::string& base, const Mesh& m, const Pslg& input,
                                               const TriangleOutputOptions& o) {
-  const int first = o.zero_based ? 0 : input.first_index;
+  Numbering nb;
+  nb.first = o.zero_based ? 0 : input.first_index;
+  nb.vertex = vertex_numbers(m, nb.first, o.jettison);
+  nb.markers = o.boundary_markers;
+  nb.so = o.second_order;
+  nb.first_midpoint = nb.first;
+  for (int64_t id : nb.vertex) nb.first_midpoint += id >= 0;
   std::vector<std::string> out;
-  if (o.write_node) write_node(out.emplace_back(base + ".node"), m, input, first, o.comment);
-  if (o.write_ele) write_ele(out.emplace_back(base + ".ele"), m, first, o.region_attributes, o.comment);
-  if (o.write_poly) write_poly(out.emplace_back(base + ".poly"), m, input, first);
-  if (o.write_edges) write_edge(out.emplace_back(base + ".edge"), m, first);
-  if (o.write_neigh) write_neigh(out.emplace_back(base + ".neigh"), m, first);
+  if (o.write_node) {
+    std::vector<double> own;
+    if (!o.vertex_attributes) own = vertex_attributes(m, input, nullptr);
+    write_node(out.emplace_back(base + ".node"), m, input, nb, o.vertex_attributes ? *o.vertex_attributes : own,
+               o.comment);
+  }
+  if (o.write_ele) write_ele(out.emplace_back(base + ".ele"), m, nb, o.region_attributes, o.comment);
+  if (o.write_poly) write_poly(out.emplace_back(base + ".poly"), m, input, nb);
+  if (o.write_edges) write_edge(out.emplace_back(base + ".edge"), m, nb);
+  if (o.write_neigh) write_neigh(out.emplace_back(base + ".neigh"), m, nb.first);
   return out;
 }
 

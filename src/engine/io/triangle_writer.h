@@ -12,6 +12,7 @@
 
 #include "core/mesh.h"
 #include "core/pslg.h"
+#include "io/second_order.h"
 
 namespace gdmr {
 
@@ -23,6 +24,15 @@ struct TriangleOutputOptions {
   bool write_edges = false;        // -e
   bool write_neigh = false;        // -n
   bool region_attributes = false;  // -A: one attribute per triangle, its region's attribute (0 outside regions)
+  bool boundary_markers = true;    // -B clears: no marker column in .node, .poly and .edge (headers say 0)
+  bool jettison = false;           // -j: leave vertices no triangle uses out of the .node, renumbering the rest
+  // Vertex attributes, row-major (io/vertex_attributes.h). Null: computed here without the initial mesh, so
+  // free Steiner points get 0; the CLI passes the interpolated ones.
+  const std::vector<double>* vertex_attributes = nullptr;
+  // -o2: six-node triangles. The .node lists the midpoint nodes after the vertices (marker: their edge's, by
+  // Triangle's edge rule; attributes: the mean of the edge's ends), the .ele corners then the midpoints opposite
+  // corners 0, 1, 2 (Triangle's order). Null: three-node triangles.
+  const SecondOrderNodes* second_order = nullptr;
   // Non-empty: written as "# <comment>" on the line after the header of the .node and .ele (Triangle and
   // io/mesh_reader skip comments). The CLI marks a mesh that does not meet the requested bounds this way.
   std::string comment;
@@ -31,21 +41,14 @@ struct TriangleOutputOptions {
 // Writes base + ".node", ".ele", ".poly", ".edge", ".neigh" as enabled (base like "out/lake_superior.1").
 // Returns the paths written, in that order. Throws InputError when a file cannot be written.
 //
-// What goes in the files (where Triangle's own behaviour is richer, the simpler rule here is deliberate):
-//  * every vertex of the mesh is written, used or not (Triangle keeps unused ones too unless -j);
-//  * vertex markers follow vertex_marker() below;
-//  * attributes: input vertices keep theirs; a Steiner vertex on segment s gets the linear interpolation of s's
-//    endpoint attributes; a free interior vertex gets 0 (Triangle interpolates inside triangles; we do not);
-//  * .poly lists every subsegment once with its segment's marker, then the input holes, then the regions;
-//  * .edge marker: the segment's marker for a subsegment, 1 for a boundary edge that is no subsegment (the hull
-//    of a plain point set), 0 for an interior edge;
+// What goes in the files:
+//  * every vertex of the mesh is written, used or not (as Triangle without -j; with -j only used ones);
+//  * vertex and edge markers follow Triangle's rules (io/boundary_markers.h); -B leaves them out;
+//  * attributes: TriangleOutputOptions::vertex_attributes (io/vertex_attributes.h: Triangle's interpolation);
+//  * .poly lists every subsegment once with its marker, then the input holes, then the regions;
 //  * .neigh uses Triangle's convention: neighbour j lies opposite vertex j, -1 where there is none.
 std::vector<std::string> write_triangle_files(const std::string& base, const Mesh& m, const Pslg& input,
                                               const TriangleOutputOptions& o);
-
-// The boundary marker of vertex v: its input marker for an input vertex (0 when `input` has none), the marker
-// of its segment for a Steiner vertex on a segment, 0 for a free vertex.
-int vertex_marker(const Mesh& m, const Pslg* input, uint32_t v);
 
 // Buffered writer for large text files: numbers go through std::to_chars into one big buffer that is flushed
 // with fwrite, which is what makes millions of lines cheap. Doubles are written in the shortest form that reads
