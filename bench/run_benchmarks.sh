@@ -4,6 +4,7 @@
 #   run_info.txt       commit, date, machine, compiler, load: what every number below was measured with
 #   paper_table.csv/md the paper's Tables 1 and 2 (bench_paper_table)
 #   vs_cgal.csv/md     gdmr serial vs CGAL on Lake Superior (bench_vs_cgal), iterations.csv its per-iteration log
+#   backend_auto.txt   how long --backend auto takes to decide (bench_backend_auto)
 #   meshes/*.png       refined meshes of the six domains (uncompressed; plot.py recompresses them into docs/img)
 # then bench/plot.py draws docs/img/*.png.
 #
@@ -22,7 +23,7 @@ QUICK=0
 if [ "${1:-}" = "--quick" ]; then QUICK=1; REPEAT=1; fi
 
 cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DGDMR_BUILD_BENCH=ON >/dev/null
-cmake --build "$BUILD_DIR" -j2 --target bench_vs_cgal bench_paper_table
+cmake --build "$BUILD_DIR" -j2 --target bench_vs_cgal bench_paper_table bench_backend_auto
 VS="$BUILD_DIR/bench/bench_vs_cgal"
 PT="$BUILD_DIR/bench/bench_paper_table"
 
@@ -106,6 +107,8 @@ if [ $QUICK = 0 ]; then
   vs "q20.7 1M, CGAL edge matched to count" 20.7 $AREA_1M --match-count
   vs "q30 1M no shells, CGAL edge matched to count" 30 $AREA_1M --match-count --no-shells
 fi
+echo "== --backend auto: time to decide, and a small run with the API's defaults =="
+"$BUILD_DIR/bench/bench_backend_auto" 20 | tee "$RESULTS/backend_auto.txt"
 echo "load average at end: $(cut -d' ' -f1-3 /proc/loadavg)" >> "$RESULTS/run_info.txt"
 
 echo "== plots =="

@@ -2,9 +2,11 @@
 
 #include <zlib.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+#include <thread>
 
 #include "core/geometry.h"
 #include "io/boundary_markers.h"
@@ -31,24 +33,34 @@ std::vector<uint8_t> bytes_of(const std::vector<T>& v) {
 }
 
 // VTK's compressed layout: a UInt64 header [blocks, block size, size of the last block (0: full), compressed
-// size of each block], then the zlib streams of the blocks, back to back.
+// size of each block], then the zlib streams of the blocks, back to back. Blocks are independent, so they are
+// compressed on all cores (a 1.5M-triangle mesh holds about 130 MB of arrays).
 std::vector<uint8_t> compress_blocks(const std::vector<uint8_t>& raw) {
-  constexpr size_t kBlock = size_t(1) << 16;
+  constexpr size_t kBlock = size_t(1) << 20;
   const size_t nblocks = (raw.size() + kBlock - 1) / kBlock;
+  std::vector<std::vector<uint8_t>> z(nblocks);
+  std::atomic<size_t> next{0};
+  std::atomic<bool> failed{false};
+  auto work = [&] {
+    for (size_t b; (b = next++) < nblocks;) {
+      const size_t n = std::min(kBlock, raw.size() - b * kBlock);
+      uLongf len = compressBound(static_cast<uLong>(n));
+      z[b].resize(len);
+      // Level 1: the arrays of a mesh compress well even at the fastest level, and big meshes stay quick to write.
+      if (compress2(z[b].data(), &len, raw.data() + b * kBlock, static_cast<uLong>(n), 1) != Z_OK) failed = true;
+      z[b].resize(len);
+    }
+  };
+  const size_t threads = std::min<size_t>(nblocks, std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (size_t i = 1; i < threads; ++i) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  if (failed) throw std::runtime_error("zlib compression failed");
   std::vector<uint64_t> header = {nblocks, kBlock, raw.size() % kBlock};
-  std::vector<uint8_t> data;
-  std::vector<uint8_t> buf(compressBound(kBlock));
-  for (size_t b = 0; b < nblocks; ++b) {
-    const size_t n = std::min(kBlock, raw.size() - b * kBlock);
-    uLongf len = static_cast<uLongf>(buf.size());
-    // Level 1: the arrays of a mesh compress well even at the fastest level, and big meshes stay quick to write.
-    if (compress2(buf.data(), &len, raw.data() + b * kBlock, static_cast<uLong>(n), 1) != Z_OK)
-      throw std::runtime_error("zlib compression failed");
-    header.push_back(len);
-    data.insert(data.end(), buf.begin(), buf.begin() + len);
-  }
+  for (const auto& b : z) header.push_back(b.size());
   std::vector<uint8_t> out = bytes_of(header);
-  out.insert(out.end(), data.begin(), data.end());
+  for (const auto& b : z) out.insert(out.end(), b.begin(), b.end());
   return out;
 }
 
