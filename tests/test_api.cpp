@@ -274,7 +274,8 @@ TEST(Api, BadOptionsRaiseOptionErrorsInTheCliWords) {
 // Runs the CLI on `file` and returns its standard error.
 std::string cli_stderr(const std::string& file) {
   const fs::path err = fs::temp_directory_path() / ("gdmr_api_cli_" + std::to_string(::getpid()));
-  const std::string cmd = "'" + std::string(GDMR_CLI_PATH) + "' -pq30 -NEP --backend cpu '" + file + "' 2>'" +
+  // --strict-segments: crossing.poly is refused (by default it is meshed, split at the crossing).
+  const std::string cmd = "'" + std::string(GDMR_CLI_PATH) + "' -pq30 -NEP --strict-segments --backend cpu '" + file + "' 2>'" +
                           err.string() + "' >/dev/null";
   const int rc = std::system(cmd.c_str());
   EXPECT_TRUE(rc != -1 && WIFEXITED(rc) && WEXITSTATUS(rc) == 1) << cmd;
@@ -288,7 +289,9 @@ TEST(Api, FileErrorsAreTheCliMessages) {
   for (const char* name : {"endpoint_out_of_range.poly", "crossing.poly", "overlap.poly", "not_a_number.node",
                            "missing_node_beside.poly"}) {
     const std::string file = kBad + "/" + name;
-    const std::string api = input_error_of([&] { Mesher(read_input(file), cpu_options(30, -1)); });
+    MeshOptions strict = cpu_options(30, -1);
+    strict.strict_segments = true;
+    const std::string api = input_error_of([&] { Mesher(read_input(file), strict); });
     EXPECT_EQ("gdmr: " + api + "\n", cli_stderr(file)) << name;
   }
 }

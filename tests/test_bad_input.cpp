@@ -29,13 +29,18 @@ double cpu_seconds() {
 
 std::string bad(const std::string& name) { return std::string(GDMR_TEST_DATA_DIR) + "/bad/" + name; }
 
-// Reads (and, when asked, validates) a file; returns the InputError's message, or "" when nothing was thrown.
+// The strict validation of --strict-segments: crossing segments are refused (by default they are split, as
+// Triangle does; test_messy_input.cpp).
+const ValidateOptions kStrict{false};
+
+// Reads (and, when asked, validates strictly) a file; returns the InputError's message, or "" when nothing was
+// thrown.
 std::string error_of(const std::string& path, bool validate) {
   try {
     Pslg p = read_pslg(path);
     if (validate) {
       std::vector<std::string> w;
-      validate_pslg(p, w);
+      validate_pslg(p, w, kStrict);
     }
   } catch (const InputError& e) {
     return e.what();
@@ -217,7 +222,7 @@ Pslg make(std::vector<Vec2> pts, std::vector<std::pair<uint32_t, uint32_t>> segs
 std::string validate_error(Pslg p) {
   std::vector<std::string> w;
   try {
-    validate_pslg(p, w);
+    validate_pslg(p, w, kStrict);
   } catch (const InputError& e) {
     return e.what();
   }

@@ -195,9 +195,15 @@ TEST_F(CliTest, BadInputNamesFileAndLine) {
   EXPECT_EQ(r.err.rfind("gdmr: " + bad + ":4: ", 0), 0u) << r.err;
   EXPECT_EQ(r.out, "");
   const std::string crossing = kData + "/bad/crossing.poly";
-  r = gdmr("-pq " + q(crossing) + " --output " + q(path("x")));
+  r = gdmr("-pq --strict-segments " + q(crossing) + " --output " + q(path("x")));
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.err.rfind("gdmr: " + crossing + ":9: ", 0), 0u) << r.err;
+  // Without --strict-segments it is meshed as Triangle does, the crossing split, with a warning naming both.
+  r = gdmr("-pq -NEP " + q(crossing) + " --output " + q(path("y")));
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("gdmr: warning: " + crossing + ":9: segment 2 crosses segment 4 (" + crossing + ":11)"),
+            std::string::npos)
+      << r.err;
   r = gdmr(q(path("missing.poly")));
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("missing.poly: cannot open"), std::string::npos) << r.err;

@@ -20,9 +20,12 @@ Pslg square() {
   return p;
 }
 
+// Strict (--strict-segments): segments outside the domain are refused, not dropped (test_messy_input.cpp).
 std::string error_of(const Pslg& p) {
   try {
-    triangulate(p, {});
+    TriangulateOptions strict;
+    strict.drop_stray_segments = false;
+    triangulate(p, strict);
   } catch (const InputError& e) {
     return e.what();
   }

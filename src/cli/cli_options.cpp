@@ -210,6 +210,9 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
           throw UsageError("--mean-quality " + v + ": the mean quality lies in (0, 1]");
       } else if (name == "max-iterations") {
         o.max_iterations = to_count(needs_value(), "--max-iterations");
+      } else if (name == "strict-segments") {
+        no_value();
+        o.strict_segments = true;
       } else if (name == "partial") {
         no_value();
         o.partial = true;
@@ -311,6 +314,8 @@ Long options:
   --size-max H        sizing field: no edge longer than about H anywhere (alone: a uniform size)
   --gradation G       sizes grow by at most G per unit length away from small ones (default 0.3)
   --size-grid N       sizing grid resolution, nodes along the longer side (default 512)
+  --strict-segments   refuse crossing segments and segments outside the domain (default: split / drop them,
+                      with a warning, as Triangle does)
   --max-iterations N  stop after N refinement iterations
   --partial           when -S, --max-iterations or --gpu-memory stops refinement before the bounds hold, write
                       the mesh so far anyway (marked as not meeting them); without it none is written, exit 6

@@ -44,6 +44,7 @@ struct CliOptions {
   bool no_iteration_numbers = false; // -I: output named like the input (name.poly -> name.node, ...)
   bool ignore_holes = false;      // -O
   bool second_order = false;      // -o2: six-node triangles
+  bool strict_segments = false;   // --strict-segments: refuse crossing segments and segments outside the domain
   bool refine_mesh = false;       // -r: refine the existing mesh mesh_base.node + .ele (-p: + .poly, -a: + .area)
   std::string mesh_base;          // -r: the input name without .node/.ele/.poly/.area
 

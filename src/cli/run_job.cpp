@@ -169,7 +169,9 @@ int run_job(const CliOptions& o, std::ostream& out, std::ostream& err) {
     pslg.holes.clear();
     pslg.hole_lines.clear();
   }
-  if (!o.refine_mesh) validate_pslg(pslg, warnings);
+  ValidateOptions vopt;
+  vopt.split_crossings = !o.strict_segments;  // Triangle splits crossing segments at the crossing
+  if (!o.refine_mesh) validate_pslg(pslg, warnings, vopt);
   const double s_read = since(t);
   warn_all(err, talk, warnings);
   if (o.refine_mesh) {
@@ -187,7 +189,9 @@ int run_job(const CliOptions& o, std::ostream& out, std::ostream& err) {
   TriangulateOptions topt;
   topt.conforming = o.conforming;
   topt.convex_hull = o.convex_hull;
+  topt.drop_stray_segments = !o.strict_segments;  // as Triangle: segments outside the domain are dropped
   InitialTriangulation init = o.refine_mesh ? take_initial_mesh(existing) : triangulate(pslg, topt);
+  drop_segments(pslg, init.dropped_segments);  // the checker and the writers compare the two
   const double s_tri = since(t);
   warn_all(err, talk, init.warnings);
   Mesh& mesh = init.mesh;

@@ -86,6 +86,8 @@ Keywords parse_keywords(const char* fn, const py::kwargs& kw, bool run_keywords)
       o.regional_areas = keyword<bool>(fn, key, value, "True or False");
     } else if (key == "conforming") {
       o.conforming = keyword<bool>(fn, key, value, "True or False");
+    } else if (key == "strict_segments") {
+      o.strict_segments = keyword<bool>(fn, key, value, "True or False");
     } else if (key == "convex_hull") {
       o.convex_hull = keyword<bool>(fn, key, value, "True or False");
     } else if (key == "shells") {
@@ -168,6 +170,7 @@ Options (keywords; all optional):
   regional_areas=False   each region's own max_area bounds its triangles (-a)
   conforming=False       conforming Delaunay: every edge Delaunay (-D)
   convex_hull=False      mesh the convex hull, concavities included (-c)
+  strict_segments=False  refuse crossing segments (default: split at the crossing, as Triangle does)
   shells=True            False: split segments at midpoints only (--no-shells)
   no_steiner_on_segments=0  1: no Steiner points on boundary segments (-Y); 2: on any segment (-YY)
   max_steiner=None       at most this many Steiner points (-S<n>)

@@ -43,6 +43,7 @@ void Session::open(const std::string& path, const SessionSettings& settings) {
   validate_pslg(pslg, warnings);
   const auto t = Clock::now();
   InitialTriangulation init = triangulate(pslg, settings.triangulate);
+  drop_segments(pslg, init.dropped_segments);  // segments outside the domain (dropped with a warning)
   const double seconds = since(t);
 
   refiner_.reset();

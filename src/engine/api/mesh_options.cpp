@@ -52,6 +52,7 @@ TriangulateOptions triangulate_options(const MeshOptions& o) {
   TriangulateOptions t;
   t.conforming = o.conforming;
   t.convex_hull = o.convex_hull;
+  t.drop_stray_segments = !o.strict_segments;
   return t;
 }
 

@@ -26,6 +26,9 @@ struct MeshOptions {
   // --- initial triangulation ---------------------------------------------------------------------------------
   bool conforming = false;        // conforming Delaunay: every edge Delaunay, segments split as needed (-D)
   bool convex_hull = false;       // mesh the convex hull, concavities included (-c)
+  // Refuse crossing segments and segments outside the domain instead of splitting / dropping them with a warning
+  // as Triangle does (--strict-segments).
+  bool strict_segments = false;
   // --- refinement rules --------------------------------------------------------------------------------------
   bool concentric_shells = true;  // false: split segments at midpoints only (--no-shells)
   int no_steiner_on_segments = 0; // 1: none on boundary segments (-Y); 2: none on any segment (-YY)

@@ -67,11 +67,14 @@ Mesher::Mesher(Pslg input, const MeshOptions& opt) : s_(std::make_unique<State>(
 
   auto t = Clock::now();
   s.input = std::move(input);
-  validate_pslg(s.input, s.base.warnings);
+  ValidateOptions vopt;
+  vopt.split_crossings = !opt.strict_segments;
+  validate_pslg(s.input, s.base.warnings, vopt);
   s.base.seconds_validate = since(t);
 
   t = Clock::now();
   s.init = triangulate(s.input, triangulate_options(opt));
+  drop_segments(s.input, s.init.dropped_segments);  // segments outside the domain, dropped with a warning
   s.base.seconds_triangulate = since(t);
   s.base.warnings.insert(s.base.warnings.end(), s.init.warnings.begin(), s.init.warnings.end());
   s.base.domain_area = s.init.domain_area;

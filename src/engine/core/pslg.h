@@ -44,6 +44,9 @@ struct Pslg {
 
   // Provenance for error messages (same indexing as the arrays above; may be empty for in-memory input).
   std::vector<SourceLine> point_lines, segment_lines, hole_lines, region_lines;
+  // After validation (io/pslg_validate.h): each segment's 0-based index in the input as given (the pieces of a
+  // split segment keep it), so later messages name it as the user numbered it. Empty: the index itself.
+  std::vector<uint32_t> segment_origin;
   std::string source;  // file the PSLG was read from ("" when built in memory)
   int first_index = 1; // 0 or 1: the numbering the file used (output uses the same unless -z)
 };

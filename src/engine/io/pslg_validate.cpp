@@ -4,12 +4,14 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <numeric>
 #include <span>
 
 #include "core/error.h"
 #include "core/geometry.h"
 #include "core/predicates.h"
+#include "io/segment_crossings.h"
 
 namespace gdmr {
 namespace {
@@ -180,7 +182,8 @@ class SegmentGrid {
 // Validation of one PSLG. Items are named in the user's numbering, which survives removals through *_orig_.
 class Validator {
  public:
-  Validator(Pslg& p, std::vector<std::string>& warnings) : p_(p), warnings_(warnings) {
+  Validator(Pslg& p, std::vector<std::string>& warnings, bool split_crossings)
+      : p_(p), warnings_(warnings), split_crossings_(split_crossings) {
     base_ = p.source.empty() ? 0 : p.first_index;
     point_orig_.resize(p.points.size());
     std::iota(point_orig_.begin(), point_orig_.end(), 0u);
@@ -195,7 +198,11 @@ class Validator {
     merge_duplicate_vertices();
     check_not_collinear();
     drop_duplicate_segments();
-    if (!p_.segments.empty()) check_intersections_and_split();
+    // Crossings are split in rounds: a rounded crossing point moves its pieces off the original lines by a few
+    // ulps, so the next round checks them again (and splits what they now cross); the last round refuses.
+    for (int round = 0; !p_.segments.empty(); ++round)
+      if (!check_intersections_and_split(split_crossings_ && round < 4)) break;
+    p_.segment_origin = seg_orig_;
   }
 
  private:
@@ -379,7 +386,8 @@ class Validator {
     return o1 * o2 < 0 && o3 * o4 < 0 ? Clash::kCross : Clash::kNone;
   }
 
-  void check_intersections_and_split() {
+  // Returns whether crossings were split (and the pieces need another look).
+  bool check_intersections_and_split(bool split_crossings) {
     auto& segs = p_.segments;
     const auto& pts = p_.points;
     const SegmentGrid grid(pts, segs);
@@ -415,6 +423,7 @@ class Validator {
     // depend on the grid.
     std::pair<uint32_t, uint32_t> worst{UINT32_MAX, UINT32_MAX};
     Clash worst_kind = Clash::kNone;
+    std::vector<std::pair<uint32_t, uint32_t>> crossings;  // to split, when allowed
     for (uint32_t c = 0; c < grid.num_cells(); ++c) {
       const auto cell = grid.segments_in(c);
       for (size_t i = 0; i < cell.size(); ++i) {
@@ -423,7 +432,9 @@ class Validator {
           if (std::pair(s, t) >= worst) continue;
           Clash k = classify(segs[s], segs[t]);
           if (k == Clash::kCross && shares_hit(on(s), on(t))) k = Clash::kNone;  // both split at that vertex
-          if (k != Clash::kNone) {
+          if (k == Clash::kCross && split_crossings) {
+            crossings.emplace_back(s, t);
+          } else if (k != Clash::kNone) {
             worst = {s, t};
             worst_kind = k;
           }
@@ -438,7 +449,45 @@ class Validator {
       input_error(seg_line(s), segment(s) + " overlaps " + segment(t) + paren(seg_line(t)) +
                                    ": they are collinear and share more than a point");
     }
-    if (!hits.empty()) split(hit_start, hits);
+    const uint32_t first_new = static_cast<uint32_t>(p_.points.size());
+    if (!crossings.empty()) add_crossing_vertices(crossings, hits, hit_start);
+    if (!hits.empty()) split(hit_start, hits, first_new);
+    return !crossings.empty();
+  }
+
+  // Each crossing point becomes a vertex (one per distinct point: several segments may cross at one point) and a
+  // split of both segments; hits and hit_start are rebuilt with them.
+  void add_crossing_vertices(std::vector<std::pair<uint32_t, uint32_t>>& crossings,
+                             std::vector<std::pair<uint32_t, uint32_t>>& hits, std::vector<uint32_t>& hit_start) {
+    std::sort(crossings.begin(), crossings.end());
+    crossings.erase(std::unique(crossings.begin(), crossings.end()), crossings.end());
+    std::map<std::pair<double, double>, uint32_t> at_point;
+    for (uint32_t v = 0; v < p_.points.size(); ++v) at_point.emplace(std::pair(p_.points[v].x, p_.points[v].y), v);
+    Warnings w(warnings_, "segment crossings split");
+    for (const auto& [s, t] : crossings) {
+      const Segment g = p_.segments[s], h = p_.segments[t];
+      Vec2 q;
+      if (!crossing_point(p_.points[g.a], p_.points[g.b], p_.points[h.a], p_.points[h.b], q))
+        input_error(seg_line(s), segment(s) + " crosses " + segment(t) + paren(seg_line(t)) +
+                                     " at a point interior to both that doubles cannot place between their ends "
+                                     "(nearly parallel segments)");
+      auto [it, fresh] = at_point.emplace(std::pair(q.x, q.y), 0u);
+      if (fresh) {
+        it->second = add_crossing_vertex(p_, s, q);
+        point_orig_.push_back(static_cast<uint32_t>(point_orig_.size()));
+      }
+      hits.emplace_back(s, it->second);
+      hits.emplace_back(t, it->second);
+      w.add([&] {
+        return where(seg_line(s)) + ": " + segment(s) + " crosses " + segment(t) + paren(seg_line(t)) + " at " +
+               at(q) + ": both split there, as Triangle does";
+      });
+    }
+    std::sort(hits.begin(), hits.end());
+    hits.erase(std::unique(hits.begin(), hits.end()), hits.end());
+    std::fill(hit_start.begin(), hit_start.end(), 0u);
+    for (const auto& x : hits) ++hit_start[x.first + 1];
+    for (size_t i = 0; i + 1 < hit_start.size(); ++i) hit_start[i + 1] += hit_start[i];
   }
 
   static bool shares_hit(std::span<const std::pair<uint32_t, uint32_t>> a,
@@ -454,7 +503,9 @@ class Validator {
 
   // Replaces each hit segment by the chain through its interior vertices, in place so that the order of the
   // other segments (and their ids) is kept.
-  void split(const std::vector<uint32_t>& hit_start, const std::vector<std::pair<uint32_t, uint32_t>>& hits) {
+  // Vertices from first_new on were made at crossings: they have their own warning.
+  void split(const std::vector<uint32_t>& hit_start, const std::vector<std::pair<uint32_t, uint32_t>>& hits,
+             uint32_t first_new) {
     const auto& pts = p_.points;
     const auto& old = p_.segments;
     const bool lines = p_.segment_lines.size() == old.size();
@@ -477,7 +528,8 @@ class Validator {
         return up ? ku < kv : ku > kv;
       });
       for (uint32_t v : chain)
-        w.add([&] {
+        if (v < first_new)
+          w.add([&] {
           return where(seg_line(s)) + ": " + segment(s) + " passes through " + vertex(v) + paren(point_line(v)) +
                  " at " + at(pts[v]) + ": split there";
         });
@@ -499,10 +551,15 @@ class Validator {
   std::vector<std::string>& warnings_;
   int base_ = 0;  // added to 0-based indices to get the user's numbers
   std::vector<uint32_t> point_orig_, seg_orig_;
+  bool split_crossings_ = true;
 };
 
 }  // namespace
 
-void validate_pslg(Pslg& pslg, std::vector<std::string>& warnings) { Validator(pslg, warnings).run(); }
+void validate_pslg(Pslg& pslg, std::vector<std::string>& warnings, const ValidateOptions& opt) {
+  Validator(pslg, warnings, opt.split_crossings).run();
+}
+
+// (Validator::run leaves seg_orig_ in Pslg::segment_origin.)
 
 }  // namespace gdmr

@@ -92,6 +92,40 @@ std::vector<std::array<uint32_t, 3>> recover_segments_by_splitting(Cdt& cdt, std
   return present;
 }
 
+// Segment s as the user numbered it (before validation split any).
+int64_t segment_number(const Pslg& p, uint32_t s) {
+  return int64_t(s < p.segment_origin.size() ? p.segment_origin[s] : s) + p.first_index;
+}
+
+// Drops the input segments marked `stray` from the mesh (with a warning each, the first few listed) and returns
+// the new id of every input segment (GDMR_NONE for a dropped one); vertices on a dropped segment (-D splits)
+// become free, unused vertices.
+std::vector<uint32_t> drop_stray(const std::vector<char>& stray, const Pslg& pslg, Mesh& mesh,
+                                 InitialTriangulation& out) {
+  std::vector<uint32_t> id(mesh.segments.size());
+  uint32_t k = 0;
+  for (uint32_t s = 0; s < mesh.segments.size(); ++s) {
+    if (!stray[s]) {
+      mesh.segments[k] = mesh.segments[s];
+      id[s] = k++;
+      continue;
+    }
+    id[s] = GDMR_NONE;
+    out.dropped_segments.push_back(s);
+    if (out.dropped_segments.size() <= 10)
+      out.warnings.push_back(where(line_of(pslg.segment_lines, s, pslg.source)) + ": segment " +
+                             std::to_string(segment_number(pslg, s)) +
+                             " lies outside the domain (in a hole or the exterior): dropped, as Triangle does");
+  }
+  if (out.dropped_segments.size() > 10)
+    out.warnings.push_back(std::to_string(out.dropped_segments.size() - 10) +
+                           " more segments outside the domain dropped (not listed)");
+  mesh.segments.resize(k);
+  for (uint32_t& kind : mesh.vert_kind)
+    if (kind < id.size()) kind = id[kind] == GDMR_NONE ? GDMR_VERT_FREE : id[kind];
+  return id;
+}
+
 }  // namespace
 
 InitialTriangulation triangulate(const Pslg& pslg, const TriangulateOptions& opt) {
@@ -179,17 +213,22 @@ InitialTriangulation triangulate(const Pslg& pslg, const TriangulateOptions& opt
     if (f->info().side == Side::kIn) f->info().id = n++;
   if (n == 0) throw InputError(where({pslg.source, 0}) + ": the domain is empty: the boundary and holes leave no triangle");
 
-  // A segment with the exterior or a hole on both sides cannot be part of the mesh: refuse it rather than drop it
-  // silently (it would be missing from the output, and the user drew it for a reason).
+  // A segment with the exterior or a hole on both sides cannot be part of the mesh: dropped with a warning, as
+  // Triangle does (never silently: the user drew it for a reason), or refused when asked to be strict.
+  std::vector<char> stray(mesh.segments.size(), 0);
   for (auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e) {
     if (!cdt.is_constrained(*e)) continue;
     const Fh f = e->first, g = f->neighbor(e->second);
     if (f->info().side == Side::kIn || g->info().side == Side::kIn) continue;
     const uint32_t a = f->vertex(Cdt::cw(e->second))->info(), b = f->vertex(Cdt::ccw(e->second))->info();
     const uint32_t sid = seg_of_edge.at(edge_key(a, b));
-    input_error(line_of(pslg.segment_lines, sid, pslg.source),
-                "segment " + std::to_string(sid + pslg.first_index) + " lies outside the domain (in a hole or the exterior): it cannot be meshed");
+    const std::string what = "segment " + std::to_string(segment_number(pslg, sid)) +
+                             " lies outside the domain (in a hole or the exterior)";
+    const SourceLine src = line_of(pslg.segment_lines, sid, pslg.source);
+    if (!opt.drop_stray_segments) input_error(src, what + ": it cannot be meshed");
+    stray[sid] = 1;
   }
+  const std::vector<uint32_t> seg_id = drop_stray(stray, pslg, mesh, out);
 
   mesh.reserve_triangles(n);
   std::unordered_map<uint64_t, uint32_t> hull_segment;  // boundary edges that are no input segment (-c, or a .node)
@@ -207,7 +246,7 @@ InitialTriangulation triangulate(const Pslg& pslg, const TriangulateOptions& opt
         mesh.tri_n[3 * t + i] = GDMR_EDGE_REF(g->info().id, static_cast<uint32_t>((gj + 1) % 3));
       }
       if (cdt.is_constrained({f, ci})) {
-        mesh.tri_seg[3 * t + i] = seg_of_edge.at(edge_key(a, b));
+        mesh.tri_seg[3 * t + i] = seg_id[seg_of_edge.at(edge_key(a, b))];
       } else if (mesh.tri_n[3 * t + i] == GDMR_NONE) {
         auto [it, fresh] = hull_segment.try_emplace(edge_key(a, b), static_cast<uint32_t>(mesh.segments.size()));
         if (fresh) mesh.segments.push_back(Segment{a, b, 1});
@@ -216,6 +255,29 @@ InitialTriangulation triangulate(const Pslg& pslg, const TriangulateOptions& opt
     }
   }
   return out;
+}
+
+}  // namespace gdmr
+
+namespace gdmr {
+
+void drop_segments(Pslg& pslg, const std::vector<uint32_t>& ids) {
+  if (ids.empty()) return;
+  std::vector<char> drop(pslg.segments.size(), 0);
+  for (uint32_t s : ids) drop[s] = 1;
+  const bool lines = pslg.segment_lines.size() == pslg.segments.size();
+  const bool origin = pslg.segment_origin.size() == pslg.segments.size();
+  size_t k = 0;
+  for (size_t s = 0; s < pslg.segments.size(); ++s) {
+    if (drop[s]) continue;
+    pslg.segments[k] = pslg.segments[s];
+    if (lines) pslg.segment_lines[k] = pslg.segment_lines[s];
+    if (origin) pslg.segment_origin[k] = pslg.segment_origin[s];
+    ++k;
+  }
+  pslg.segments.resize(k);
+  if (lines) pslg.segment_lines.resize(k);
+  if (origin) pslg.segment_origin.resize(k);
 }
 
 }  // namespace gdmr
