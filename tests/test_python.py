@@ -38,9 +38,9 @@ def smallest_angles_deg(vertices, triangles):
     return np.min(angles, axis=0)
 
 
-def cli_error(path):
+def cli_error(path, *options):
     """What the gdmr CLI prints for a bad input file, without its 'gdmr: ' prefix."""
-    run = subprocess.run([CLI, "-pq30", "-NEP", "--backend", "cpu", path], capture_output=True, text=True)
+    run = subprocess.run([CLI, "-pq30", "-NEP", "--backend", "cpu", *options, path], capture_output=True, text=True)
     assert run.returncode == 1, run
     assert run.stderr.startswith("gdmr: "), run.stderr
     return run.stderr[len("gdmr: "):].rstrip("\n")
@@ -158,11 +158,14 @@ class Errors(unittest.TestCase):
             with self.assertRaises(gdmr.InputError) as e:
                 gdmr.read_poly(path)
             self.assertEqual(str(e.exception), cli_error(path))
-        # Validation happens in refine (the reader only parses): crossing segments.
+        # Validation happens in refine (the reader only parses): crossing segments, refused when strict (by
+        # default they are split at the crossing, as Triangle does).
         path = os.path.join(BAD, "crossing.poly")
         with self.assertRaises(gdmr.InputError) as e:
-            gdmr.refine(gdmr.read_poly(path), min_angle=30, backend="cpu")
-        self.assertEqual(str(e.exception), cli_error(path))
+            gdmr.refine(gdmr.read_poly(path), min_angle=30, backend="cpu", strict_segments=True)
+        self.assertEqual(str(e.exception), cli_error(path, "--strict-segments"))
+        r = gdmr.refine(gdmr.read_poly(path), min_angle=30, backend="cpu")
+        self.assertTrue(any("crosses" in w for w in r.stats["warnings"]))
 
     def test_bad_arrays_raise_input_error_naming_the_item(self):
         with self.assertRaises(ValueError) as e:  # gdmr.InputError is a ValueError
