@@ -5,7 +5,7 @@
 #include <exception>
 #include <vector>
 
-#include "api/gdmr.h"
+#include <gdmr/gdmr.h>
 
 int main(int argc, char** argv) {
   // Outer square (marker 1) and the hole's boundary (marker 2), counter-clockwise; the hole point sits inside.

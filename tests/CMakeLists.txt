@@ -3,7 +3,8 @@ include(GoogleTest)
 # One test binary; each test_*.cpp is one area. Test data paths come in through compile definitions.
 file(GLOB GDMR_TEST_SOURCES CONFIGURE_DEPENDS test_*.cpp)
 add_executable(gdmr_tests ${GDMR_TEST_SOURCES})
-target_link_libraries(gdmr_tests PRIVATE gdmr_api gdmr_engine GTest::gtest GTest::gtest_main)
+# CGAL directly: test_checker.cpp builds reference triangulations with it (the engine links it privately).
+target_link_libraries(gdmr_tests PRIVATE gdmr_api gdmr_engine CGAL::CGAL GTest::gtest GTest::gtest_main)
 target_compile_definitions(gdmr_tests PRIVATE
   GDMR_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
   GDMR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

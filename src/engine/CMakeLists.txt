@@ -13,4 +13,13 @@ target_include_directories(gdmr_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gdmr>)
 # zlib: the compressed PNG and the binary VTU (io/svg_writer.cpp, io/vtu_writer.cpp).
 find_package(ZLIB REQUIRED)
-target_link_libraries(gdmr_engine PUBLIC CGAL::CGAL PRIVATE ZLIB::ZLIB)
+find_package(Threads REQUIRED)
+# CGAL is private: no public header includes it. The static library still needs CGAL's libraries (GMP, MPFR)
+# at link time, so an installed gdmr names those files rather than the CGAL package: consumers need no CGAL.
+target_link_libraries(gdmr_engine PUBLIC Threads::Threads PRIVATE $<BUILD_INTERFACE:CGAL::CGAL> ZLIB::ZLIB)
+get_target_property(gdmr_cgal_libraries CGAL::CGAL INTERFACE_LINK_LIBRARIES)
+foreach(lib IN LISTS gdmr_cgal_libraries)
+  if(IS_ABSOLUTE "${lib}")  # libgmpxx, libmpfr, libgmp; Boost is header-only, Threads is linked above
+    target_link_libraries(gdmr_engine INTERFACE "$<INSTALL_INTERFACE:${lib}>")
+  endif()
+endforeach()

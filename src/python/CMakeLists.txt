@@ -35,7 +35,16 @@ set_target_properties(gdmr_python PROPERTIES OUTPUT_NAME gdmr)
 target_link_libraries(gdmr_python PRIVATE gdmr_api)
 target_compile_definitions(gdmr_python PRIVATE GDMR_VERSION="${PROJECT_VERSION}")
 
-set(GDMR_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages"
+# Debian's Python looks in dist-packages, not site-packages: under the default prefix /usr/local that is
+# lib/python3.X/dist-packages, which is on its sys.path. Other Pythons keep site-packages.
+execute_process(COMMAND "${Python3_EXECUTABLE}" -c "import sys; print(any(p.endswith('dist-packages') for p in sys.path))"
+                OUTPUT_VARIABLE gdmr_python_debian OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(gdmr_python_debian STREQUAL "True")
+  set(gdmr_python_packages dist-packages)
+else()
+  set(gdmr_python_packages site-packages)
+endif()
+set(GDMR_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/${gdmr_python_packages}"
     CACHE STRING "Where cmake --install puts the gdmr Python module (relative to the prefix)")
 install(TARGETS gdmr_python LIBRARY DESTINATION ${GDMR_PYTHON_INSTALL_DIR})
 
