@@ -56,6 +56,10 @@ if(GDMR_BUILD_TESTS)
   add_test(NAME python_triangulate
     COMMAND ${Python3_EXECUTABLE} -m unittest -v test_python_triangulate
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests)
+  # pip install . into a fresh virtual environment, offline, reusing this build tree.
+  add_test(NAME pip_install
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/test_pip_install.sh ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(pip_install PROPERTIES TIMEOUT 300)
   set_tests_properties(python_bindings python_triangulate PROPERTIES TIMEOUT 120
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=$<TARGET_FILE_DIR:gdmr_python>;GDMR_CLI=$<TARGET_FILE:gdmr>;GDMR_ASSETS_DIR=${PROJECT_SOURCE_DIR}/assets;GDMR_TEST_DATA_DIR=${PROJECT_SOURCE_DIR}/tests/data")
 endif()

@@ -390,7 +390,7 @@ std::vector<uint8_t> encode_png(const Image& img, const std::vector<Rgb>& pal) {
     raw.insert(raw.end(), img.px.begin() + size_t(y) * img.w, img.px.begin() + size_t(y + 1) * img.w);
   }
   // Deflate through zlib. The default level: a picture is written once and the palette image (flat colours,
-  // long runs) shrinks a lot, e.g. Lake Superior's 1600 px picture from 1.37 MB (stored blocks) to tens of kB.
+  // long runs) shrinks a lot: Lake Superior at -q30a0.08 (1600 px) from 1.37 MB (stored blocks) to 0.45 MB.
   uLongf len = compressBound(static_cast<uLong>(raw.size()));
   std::vector<uint8_t> z(len);
   if (compress2(z.data(), &len, raw.data(), static_cast<uLong>(raw.size()), Z_DEFAULT_COMPRESSION) != Z_OK)
