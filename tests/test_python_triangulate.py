@@ -100,6 +100,15 @@ class Triangulate(unittest.TestCase):
         with self.assertRaises(KeyError):
             gdmr.triangulate({"vertices": V, "segmnts": S}, "p")
 
+    def test_refine_and_mesher_carry_vertex_attributes_too(self):
+        r = gdmr.refine(V, S, holes=[[0.5, 0.5]], vertex_attributes=field(V), min_angle=30, max_area=0.01)
+        self.assertEqual(r.vertex_attributes.shape, (len(r.vertices), 2))
+        np.testing.assert_allclose(r.vertex_attributes, field(r.vertices), rtol=0, atol=1e-12)
+        m = gdmr.Mesher(V, S, holes=[[0.5, 0.5]], vertex_attributes=field(V), min_angle=30)
+        m.step()  # mid-run too
+        mid = m.result()
+        np.testing.assert_allclose(mid.vertex_attributes, field(mid.vertices), rtol=0, atol=1e-12)
+
     def test_ctrl_c_raises_keyboard_interrupt_within_an_iteration(self):
         lake = gdmr.read_poly(os.path.join(ASSETS, "lake_superior.poly"))
         tri = {"vertices": lake.vertices, "segments": lake.segments, "holes": lake.holes}
