@@ -11,4 +11,15 @@ add_library(gdmr_engine STATIC ${GDMR_ENGINE_SOURCES})
 # Installed, the headers keep this layout under include/gdmr (cmake/Install.cmake): "core/mesh.h" resolves both ways.
 target_include_directories(gdmr_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gdmr>)
-target_link_libraries(gdmr_engine PUBLIC CGAL::CGAL)
+# zlib: the compressed PNG and the binary VTU (io/svg_writer.cpp, io/vtu_writer.cpp).
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+# CGAL is private: no public header includes it. The static library still needs CGAL's libraries (GMP, MPFR)
+# at link time, so an installed gdmr names those files rather than the CGAL package: consumers need no CGAL.
+target_link_libraries(gdmr_engine PUBLIC Threads::Threads PRIVATE $<BUILD_INTERFACE:CGAL::CGAL> ZLIB::ZLIB)
+get_target_property(gdmr_cgal_libraries CGAL::CGAL INTERFACE_LINK_LIBRARIES)
+foreach(lib IN LISTS gdmr_cgal_libraries)
+  if(IS_ABSOLUTE "${lib}")  # libgmpxx, libmpfr, libgmp; Boost is header-only, Threads is linked above
+    target_link_libraries(gdmr_engine INTERFACE "$<INSTALL_INTERFACE:${lib}>")
+  endif()
+endforeach()

@@ -4,12 +4,15 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <numeric>
 #include <span>
 
 #include "core/error.h"
 #include "core/geometry.h"
 #include "core/predicates.h"
+#include "io/segment_crossings.h"
+#include "io/segment_grid.h"
 
 namespace gdmr {
 namespace {
@@ -58,129 +61,10 @@ class Warnings {
   size_t n_ = 0;
 };
 
-// ---- Broad phase -----------------------------------------------------------------------------------------------
-// A uniform grid over the vertices' bounding box with about one cell per segment (or per few vertices). Each vertex lies in one cell;
-// each segment is entered in every cell its points can fall in (walking the segment along its major axis, not its
-// whole bounding box, so long diagonal segments cost O(length) cells). Two segments that meet, or a vertex on a
-// segment, therefore share a cell, and only pairs within a cell reach the exact tests.
-//
-// Conservativeness: cell() is a monotone function of the coordinates, so bounding-box ranges are exact; inside
-// one column (row) the segment's extent is interpolated in floating point and widened by a margin far above the
-// rounding error of those few operations (a few ulps of the largest coordinate).
-class SegmentGrid {
- public:
-  SegmentGrid(const std::vector<Vec2>& pts, const std::vector<Segment>& segs) {
-    lo_ = hi_ = pts[0];
-    for (const Vec2& q : pts) {
-      lo_.x = std::min(lo_.x, q.x);
-      lo_.y = std::min(lo_.y, q.y);
-      hi_.x = std::max(hi_.x, q.x);
-      hi_.y = std::max(hi_.y, q.y);
-    }
-    const double w = hi_.x - lo_.x, h = hi_.y - lo_.y;
-    const double m = std::max({std::fabs(lo_.x), std::fabs(lo_.y), std::fabs(hi_.x), std::fabs(hi_.y), w, h});
-    margin_ = 16 * kEps * m;
-    // About one cell per segment, shaped like the box; more when vertices outnumber segments by far (a few
-    // constraints among many free points), so that the vertex-on-segment tests stay local too.
-    const double target = static_cast<double>(std::max<size_t>({segs.size(), pts.size() / 4, 1}));
-    double nx = 1, ny = 1;
-    if (w > 0 && h > 0) {
-      nx = std::clamp(std::ceil(std::sqrt(target * w / h)), 1.0, target);
-      ny = std::clamp(std::ceil(target / nx), 1.0, target);
-    } else if (w > 0) {
-      nx = target;
-    } else if (h > 0) {
-      ny = target;
-    }
-    nx_ = static_cast<uint32_t>(nx);
-    ny_ = static_cast<uint32_t>(ny);
-    inv_x_ = w > 0 ? nx_ / w : 0;
-    inv_y_ = h > 0 ? ny_ / h : 0;
-    if (!std::isfinite(inv_x_)) nx_ = 1, inv_x_ = 0;  // a box too thin to divide: one column
-    if (!std::isfinite(inv_y_)) ny_ = 1, inv_y_ = 0;
-    cw_ = w / nx_;
-    ch_ = h / ny_;
-
-    // Counting pass, then filling pass (compressed rows: no per-cell vectors).
-    const size_t cells = num_cells();
-    seg_start_.assign(cells + 1, 0);
-    for (const Segment& s : segs) visit(pts[s.a], pts[s.b], [&](uint32_t c) { ++seg_start_[c + 1]; });
-    for (size_t c = 0; c < cells; ++c) seg_start_[c + 1] += seg_start_[c];
-    seg_ids_.resize(seg_start_[cells]);
-    std::vector<uint32_t> fill(seg_start_.begin(), seg_start_.end() - 1);
-    for (uint32_t i = 0; i < segs.size(); ++i)
-      visit(pts[segs[i].a], pts[segs[i].b], [&](uint32_t c) { seg_ids_[fill[c]++] = i; });
-
-    pt_start_.assign(cells + 1, 0);
-    for (const Vec2& q : pts) ++pt_start_[cell(q) + 1];
-    for (size_t c = 0; c < cells; ++c) pt_start_[c + 1] += pt_start_[c];
-    pt_ids_.resize(pts.size());
-    fill.assign(pt_start_.begin(), pt_start_.end() - 1);
-    for (uint32_t i = 0; i < pts.size(); ++i) pt_ids_[fill[cell(pts[i])]++] = i;
-  }
-
-  uint32_t num_cells() const { return nx_ * ny_; }
-  std::span<const uint32_t> segments_in(uint32_t c) const {
-    return {seg_ids_.data() + seg_start_[c], seg_ids_.data() + seg_start_[c + 1]};
-  }
-  std::span<const uint32_t> points_in(uint32_t c) const {
-    return {pt_ids_.data() + pt_start_[c], pt_ids_.data() + pt_start_[c + 1]};
-  }
-
- private:
-  static uint32_t index(double t, uint32_t n) {
-    if (!(t > 0)) return 0;
-    if (t >= n) return n - 1;
-    return static_cast<uint32_t>(t);
-  }
-  uint32_t col(double x) const { return index((x - lo_.x) * inv_x_, nx_); }
-  uint32_t row(double y) const { return index((y - lo_.y) * inv_y_, ny_); }
-  uint32_t cell(Vec2 q) const { return row(q.y) * nx_ + col(q.x); }
-
-  // Calls f once for every cell segment ab may touch.
-  template <class F>
-  void visit(Vec2 a, Vec2 b, F&& f) const {
-    const double xlo = std::min(a.x, b.x), xhi = std::max(a.x, b.x);
-    const double ylo = std::min(a.y, b.y), yhi = std::max(a.y, b.y);
-    const uint32_t c0 = col(xlo), c1 = col(xhi), r0 = row(ylo), r1 = row(yhi);
-    if (c0 == c1 || r0 == r1 || (c1 - c0 + 1) * uint64_t(r1 - r0 + 1) <= 4) {
-      for (uint32_t r = r0; r <= r1; ++r)
-        for (uint32_t c = c0; c <= c1; ++c) f(r * nx_ + c);
-      return;
-    }
-    const double m = margin_;
-    if (std::fabs(b.x - a.x) >= std::fabs(b.y - a.y)) {
-      const double slope = (b.y - a.y) / (b.x - a.x);  // |slope| <= 1 keeps the interpolation error small
-      for (uint32_t c = c0; c <= c1; ++c) {
-        const double xl = std::max(xlo, lo_.x + c * cw_ - m), xr = std::min(xhi, lo_.x + (c + 1) * cw_ + m);
-        const double y1 = a.y + (xl - a.x) * slope, y2 = a.y + (xr - a.x) * slope;
-        const uint32_t rl = std::max(r0, row(std::min(y1, y2) - 2 * m));
-        const uint32_t rr = std::min(r1, row(std::max(y1, y2) + 2 * m));
-        for (uint32_t r = rl; r <= rr; ++r) f(r * nx_ + c);
-      }
-    } else {
-      const double slope = (b.x - a.x) / (b.y - a.y);
-      for (uint32_t r = r0; r <= r1; ++r) {
-        const double yl = std::max(ylo, lo_.y + r * ch_ - m), yr = std::min(yhi, lo_.y + (r + 1) * ch_ + m);
-        const double x1 = a.x + (yl - a.y) * slope, x2 = a.x + (yr - a.y) * slope;
-        const uint32_t cl = std::max(c0, col(std::min(x1, x2) - 2 * m));
-        const uint32_t cr = std::min(c1, col(std::max(x1, x2) + 2 * m));
-        for (uint32_t c = cl; c <= cr; ++c) f(r * nx_ + c);
-      }
-    }
-  }
-
-  Vec2 lo_, hi_;
-  double margin_ = 0, inv_x_ = 0, inv_y_ = 0, cw_ = 0, ch_ = 0;
-  uint32_t nx_ = 1, ny_ = 1;
-  std::vector<uint32_t> seg_start_, seg_ids_, pt_start_, pt_ids_;
-};
-
-// ---- Validation ------------------------------------------------------------------------------------------------
-// Validation of one PSLG. Items are named in the user's numbering, which survives removals through *_orig_.
 class Validator {
  public:
-  Validator(Pslg& p, std::vector<std::string>& warnings) : p_(p), warnings_(warnings) {
+  Validator(Pslg& p, std::vector<std::string>& warnings, bool split_crossings)
+      : p_(p), warnings_(warnings), split_crossings_(split_crossings) {
     base_ = p.source.empty() ? 0 : p.first_index;
     point_orig_.resize(p.points.size());
     std::iota(point_orig_.begin(), point_orig_.end(), 0u);
@@ -195,7 +79,11 @@ class Validator {
     merge_duplicate_vertices();
     check_not_collinear();
     drop_duplicate_segments();
-    if (!p_.segments.empty()) check_intersections_and_split();
+    // Crossings are split in rounds: a rounded crossing point moves its pieces off the original lines by a few
+    // ulps, so the next round checks them again (and splits what they now cross); the last round refuses.
+    for (int round = 0; !p_.segments.empty(); ++round)
+      if (!check_intersections_and_split(split_crossings_ && round < 4)) break;
+    p_.segment_origin = seg_orig_;
   }
 
  private:
@@ -379,7 +267,8 @@ class Validator {
     return o1 * o2 < 0 && o3 * o4 < 0 ? Clash::kCross : Clash::kNone;
   }
 
-  void check_intersections_and_split() {
+  // Returns whether crossings were split (and the pieces need another look).
+  bool check_intersections_and_split(bool split_crossings) {
     auto& segs = p_.segments;
     const auto& pts = p_.points;
     const SegmentGrid grid(pts, segs);
@@ -415,6 +304,7 @@ class Validator {
     // depend on the grid.
     std::pair<uint32_t, uint32_t> worst{UINT32_MAX, UINT32_MAX};
     Clash worst_kind = Clash::kNone;
+    std::vector<std::pair<uint32_t, uint32_t>> crossings;  // to split, when allowed
     for (uint32_t c = 0; c < grid.num_cells(); ++c) {
       const auto cell = grid.segments_in(c);
       for (size_t i = 0; i < cell.size(); ++i) {
@@ -423,7 +313,9 @@ class Validator {
           if (std::pair(s, t) >= worst) continue;
           Clash k = classify(segs[s], segs[t]);
           if (k == Clash::kCross && shares_hit(on(s), on(t))) k = Clash::kNone;  // both split at that vertex
-          if (k != Clash::kNone) {
+          if (k == Clash::kCross && split_crossings) {
+            crossings.emplace_back(s, t);
+          } else if (k != Clash::kNone) {
             worst = {s, t};
             worst_kind = k;
           }
@@ -438,7 +330,45 @@ class Validator {
       input_error(seg_line(s), segment(s) + " overlaps " + segment(t) + paren(seg_line(t)) +
                                    ": they are collinear and share more than a point");
     }
-    if (!hits.empty()) split(hit_start, hits);
+    const uint32_t first_new = static_cast<uint32_t>(p_.points.size());
+    if (!crossings.empty()) add_crossing_vertices(crossings, hits, hit_start);
+    if (!hits.empty()) split(hit_start, hits, first_new);
+    return !crossings.empty();
+  }
+
+  // Each crossing point becomes a vertex (one per distinct point: several segments may cross at one point) and a
+  // split of both segments; hits and hit_start are rebuilt with them.
+  void add_crossing_vertices(std::vector<std::pair<uint32_t, uint32_t>>& crossings,
+                             std::vector<std::pair<uint32_t, uint32_t>>& hits, std::vector<uint32_t>& hit_start) {
+    std::sort(crossings.begin(), crossings.end());
+    crossings.erase(std::unique(crossings.begin(), crossings.end()), crossings.end());
+    std::map<std::pair<double, double>, uint32_t> at_point;
+    for (uint32_t v = 0; v < p_.points.size(); ++v) at_point.emplace(std::pair(p_.points[v].x, p_.points[v].y), v);
+    Warnings w(warnings_, "segment crossings split");
+    for (const auto& [s, t] : crossings) {
+      const Segment g = p_.segments[s], h = p_.segments[t];
+      Vec2 q;
+      if (!crossing_point(p_.points[g.a], p_.points[g.b], p_.points[h.a], p_.points[h.b], q))
+        input_error(seg_line(s), segment(s) + " crosses " + segment(t) + paren(seg_line(t)) +
+                                     " at a point interior to both that doubles cannot place between their ends "
+                                     "(nearly parallel segments)");
+      auto [it, fresh] = at_point.emplace(std::pair(q.x, q.y), 0u);
+      if (fresh) {
+        it->second = add_crossing_vertex(p_, s, q);
+        point_orig_.push_back(static_cast<uint32_t>(point_orig_.size()));
+      }
+      hits.emplace_back(s, it->second);
+      hits.emplace_back(t, it->second);
+      w.add([&] {
+        return where(seg_line(s)) + ": " + segment(s) + " crosses " + segment(t) + paren(seg_line(t)) + " at " +
+               at(q) + ": both split there, as Triangle does";
+      });
+    }
+    std::sort(hits.begin(), hits.end());
+    hits.erase(std::unique(hits.begin(), hits.end()), hits.end());
+    std::fill(hit_start.begin(), hit_start.end(), 0u);
+    for (const auto& x : hits) ++hit_start[x.first + 1];
+    for (size_t i = 0; i + 1 < hit_start.size(); ++i) hit_start[i + 1] += hit_start[i];
   }
 
   static bool shares_hit(std::span<const std::pair<uint32_t, uint32_t>> a,
@@ -454,7 +384,9 @@ class Validator {
 
   // Replaces each hit segment by the chain through its interior vertices, in place so that the order of the
   // other segments (and their ids) is kept.
-  void split(const std::vector<uint32_t>& hit_start, const std::vector<std::pair<uint32_t, uint32_t>>& hits) {
+  // Vertices from first_new on were made at crossings: they have their own warning.
+  void split(const std::vector<uint32_t>& hit_start, const std::vector<std::pair<uint32_t, uint32_t>>& hits,
+             uint32_t first_new) {
     const auto& pts = p_.points;
     const auto& old = p_.segments;
     const bool lines = p_.segment_lines.size() == old.size();
@@ -477,7 +409,8 @@ class Validator {
         return up ? ku < kv : ku > kv;
       });
       for (uint32_t v : chain)
-        w.add([&] {
+        if (v < first_new)
+          w.add([&] {
           return where(seg_line(s)) + ": " + segment(s) + " passes through " + vertex(v) + paren(point_line(v)) +
                  " at " + at(pts[v]) + ": split there";
         });
@@ -499,10 +432,15 @@ class Validator {
   std::vector<std::string>& warnings_;
   int base_ = 0;  // added to 0-based indices to get the user's numbers
   std::vector<uint32_t> point_orig_, seg_orig_;
+  bool split_crossings_ = true;
 };
 
 }  // namespace
 
-void validate_pslg(Pslg& pslg, std::vector<std::string>& warnings) { Validator(pslg, warnings).run(); }
+void validate_pslg(Pslg& pslg, std::vector<std::string>& warnings, const ValidateOptions& opt) {
+  Validator(pslg, warnings, opt.split_crossings).run();
+}
+
+// (Validator::run leaves seg_orig_ in Pslg::segment_origin.)
 
 }  // namespace gdmr

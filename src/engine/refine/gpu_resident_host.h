@@ -1,0 +1,264 @@
+// The GPU-resident loop, host side, shared by the Vulkan and CUDA hosts: the state block, the plan of an
+// iteration, capacities per batch and the batch loop (part of refine/gpu_host.h, which includes it).
+#pragma once
+#include "refine/gpu_host.h"
+
+namespace gdmr {
+
+// ---- The GPU-resident loop, host side (shared by the Vulkan and CUDA hosts) ----
+
+// What the host guarantees the device for one batch (layout.h GDMR_LOOP_CAP_*).
+struct ResidentCapacity {
+  uint64_t triangles = 0, vertices = 0, work = 0, winners = 0;
+};
+
+// The state block a batch starts from: no slot, no halt, the counts, the Steiner room and stop, the capacities.
+inline std::vector<uint32_t> resident_loop_block(uint32_t nt, uint32_t nv, uint64_t steiner_room, double mean_quality_stop,
+                                                 const ResidentCapacity& cap) {
+  auto clamp32 = [](uint64_t v) { return static_cast<uint32_t>(std::min<uint64_t>(v, GDMR_NONE - 1)); };
+  std::vector<uint32_t> w(GDMR_LOOP_STATS, 0);
+  w[GDMR_LOOP_NT] = nt;
+  w[GDMR_LOOP_NV] = nv;
+  w[GDMR_LOOP_ROOM] = steiner_room >= GDMR_NONE ? GDMR_NONE : static_cast<uint32_t>(steiner_room);
+  const double stop = mean_quality_stop > 0 ? mean_quality_stop : 0.0;
+  uint64_t bits;
+  std::memcpy(&bits, &stop, 8);
+  w[GDMR_LOOP_STOP_LO] = static_cast<uint32_t>(bits);
+  w[GDMR_LOOP_STOP_HI] = static_cast<uint32_t>(bits >> 32);
+  w[GDMR_LOOP_CAP_TRIS] = clamp32(cap.triangles);
+  w[GDMR_LOOP_CAP_VERTS] = clamp32(cap.vertices);
+  w[GDMR_LOOP_CAP_WORK] = clamp32(cap.work);
+  w[GDMR_LOOP_CAP_WINNERS] = clamp32(cap.winners);
+  return w;
+}
+
+// Stats record `k` of a state block read back after a submit.
+inline DeviceIteration resident_iteration(const uint32_t* loop, uint32_t k) {
+  const uint32_t* r = loop + GDMR_LOOP_STATS + GDMR_STAT_WORDS * k;
+  DeviceIteration it;
+  it.segment_phase = r[GDMR_STAT_SEGMENT_PHASE] != 0;
+  it.candidates = r[GDMR_STAT_CANDIDATES];
+  it.winners = r[GDMR_STAT_WINNERS];
+  it.flips = r[GDMR_STAT_FLIPS];
+  it.triangles = r[GDMR_STAT_TRIANGLES];
+  it.flip_rounds = r[GDMR_STAT_ROUNDS];
+  GpuCounters c{};
+  c.v[GDMR_CNT_POOR] = r[GDMR_STAT_POOR];
+  c.v[GDMR_CNT_POOR_AREA] = r[GDMR_STAT_POOR_AREA];
+  c.v[GDMR_CNT_EXEMPT] = r[GDMR_STAT_EXEMPT];
+  c.v[GDMR_CNT_REJECTED] = r[GDMR_STAT_REJECTED];
+  c.v[GDMR_CNT_WORST_RATIO] = r[GDMR_STAT_WORST_RATIO];
+  c.v[GDMR_CNT_QSUM_LO] = r[GDMR_STAT_QSUM_LO];
+  c.v[GDMR_CNT_QSUM_HI] = r[GDMR_STAT_QSUM_HI];
+  it.census = census_from_counters(c, loop[GDMR_LOOP_NT]);
+  return it;
+}
+
+// The plan of one resident iteration, as a list of steps both hosts record in order: a loop_plan step, a pass over
+// a dispatch slot, or scan_tiles (one workgroup). `round` numbers the flip rounds from 1 (odd rounds read the work
+// lists crossed: GDMR_PF_SWAP_WORK).
+struct ResidentStep {
+  enum class Kind { kPlan, kPass, kScanTiles } kind;
+  uint32_t plan = 0;  // GDMR_PLAN_* for kPlan
+  const char* pass = nullptr;  // the pass's shader / kernel name for kPass
+  uint32_t slot = 0;
+  uint32_t round = 0;
+  bool new_epoch = false;  // the pass starts a new epoch (as the host-driven passes' submits do)
+};
+inline const std::vector<ResidentStep>& resident_iteration_steps() {
+  static const std::vector<ResidentStep> steps = [] {
+    using K = ResidentStep::Kind;
+    std::vector<ResidentStep> s;
+    auto plan = [&](uint32_t p) { s.push_back({K::kPlan, p, nullptr, 0, 0, false}); };
+    auto pass = [&](const char* name, uint32_t slot, bool epoch, uint32_t round = 0) {
+      s.push_back({K::kPass, 0, name, slot, round, epoch});
+    };
+    plan(GDMR_PLAN_BEGIN);
+    pass("classify_segments", GDMR_SLOT_TRIS, true);
+    plan(GDMR_PLAN_SEGMENTS);
+    pass("census", GDMR_SLOT_CLASSIFY, true);
+    pass("classify_triangles", GDMR_SLOT_CLASSIFY, false);
+    plan(GDMR_PLAN_TRIANGLES);
+    pass("mis_claim", GDMR_SLOT_CANDS, false);
+    pass("mis_check", GDMR_SLOT_CANDS, false);
+    pass("scan_reduce", GDMR_SLOT_SCAN, false);
+    s.push_back({K::kScanTiles, 0, "scan_tiles", 0, 0, false});
+    pass("scan_emit", GDMR_SLOT_SCAN, false);
+    plan(GDMR_PLAN_EMITTED);
+    pass("insert", GDMR_SLOT_WINNERS, true);
+    pass("insert_link", GDMR_SLOT_WINNERS, false);
+    plan(GDMR_PLAN_INSERTED);
+    for (uint32_t r = 1; r <= kResidentFlipRounds; ++r) {
+      pass("flip_mark", GDMR_SLOT_WORK, true, r);
+      pass("flip_apply", GDMR_SLOT_WORK, false, r);
+      pass("flip_link", GDMR_SLOT_WORK, false, r);
+      plan(GDMR_PLAN_FLIPPED);
+    }
+    plan(GDMR_PLAN_END);
+    return s;
+  }();
+  return steps;
+}
+
+// The host side of a resident batch for either GPU host `B`, which provides: buffer_bytes(b), ensure(b, bytes),
+// reserve(vertices, triangles), read_counters(), swap_work(count), flip_impl(), set_counts(nt, nv),
+// mark_claims_dirty(), num_triangles(), num_vertices(), and max_dispatch_items(): the most invocations one dispatch
+// may have (Vulkan: maxComputeWorkGroupCount x 128; CUDA's grid-stride kernels: no limit).
+
+// The most triangles a resident batch may reach on such a device: its flip rounds dispatch up to 2 per triangle.
+inline uint64_t resident_triangle_limit(uint64_t max_dispatch_items) {
+  return std::min<uint64_t>(GDMR_MAX_TRIANGLES, max_dispatch_items / 2 - 64);
+}
+[[noreturn]] inline void resident_too_large(uint64_t triangles, uint64_t limit) {
+  throw LimitError("the GPU-resident loop would need " + std::to_string(triangles) + " triangles, more than the " +
+                   std::to_string(limit) + " this device's dispatch limit allows it (--loop passes goes further)");
+}
+
+// Capacities for a batch of `iterations`. Every growth halt costs a submit, the batch's remaining (empty) dispatches
+// and a reallocation, so the host reserves for the growth it expects: the per-iteration growth factor of the
+// batches so far (ResidentGrowth), over the whole batch, at least 1.5x and at most 16x. The device halts for more
+// when that is not enough. Work lists are long enough for any flip round (a round queues at most 4 edges per
+// flip, and a flip takes two triangles).
+struct ResidentGrowth {
+  double per_iteration = 1.5;  // triangles after / before one iteration, from the last batch (a guess before it)
+  // After a submit that completed `done` iterations taking the mesh from `before` to `after` triangles.
+  void observe(uint64_t before, uint64_t after, uint32_t done) {
+    if (done > 0 && before > 0 && after >= before) per_iteration = std::pow(double(after) / double(before), 1.0 / done);
+  }
+  double headroom(uint32_t iterations) const {
+    return std::clamp(std::pow(per_iteration, double(iterations)), 1.5, 16.0);
+  }
+};
+template <class B>
+ResidentCapacity reserve_resident(B& b, uint32_t iterations, const ResidentGrowth& growth) {
+  const uint64_t nt = b.num_triangles(), nv = b.num_vertices();
+  const uint64_t limit = resident_triangle_limit(b.max_dispatch_items());
+  if (nt > limit) resident_too_large(nt, limit);
+  // At most ~8M triangles of headroom beyond 1.25x: late batches grow far slower than the last one did (H100, Lake
+  // Superior 110M: without a bound CUDA held 760 B/triangle, 79 GB), and a batch that needs more halts for it (a
+  // growth is one submit on either host: scratch buffers are not copied).
+  const double f = std::min(growth.headroom(iterations), std::max(1.25, 1.0 + double(8u << 20) / std::max<uint64_t>(nt, 1)));
+  try {
+    b.reserve(static_cast<uint32_t>(std::min<double>(nv * f + 1024, GDMR_NONE - 1)),
+              static_cast<uint32_t>(std::min<double>(nt * f + 1024, double(limit))));
+  } catch (const LimitError&) {
+    // Headroom is an optimisation: under a memory budget (--gpu-memory) or a full device, go on with what fits; the
+    // device halts for what an iteration really needs, and only that ends the run at the limit.
+  }
+  ResidentCapacity cap;
+  cap.triangles = cap.vertices = UINT64_MAX;
+  for (uint32_t k = 0; k < GDMR_NUM_BUFFERS; ++k) {
+    const uint64_t n = b.buffer_bytes(k) / kGpuBuffers[k].bytes;
+    if (kGpuBuffers[k].per == GpuPer::kTriangle) cap.triangles = std::min(cap.triangles, n);
+    if (kGpuBuffers[k].per == GpuPer::kVertex) cap.vertices = std::min(cap.vertices, n);
+  }
+  cap.triangles = std::min(cap.triangles, limit);
+  try {
+    for (uint32_t k : {GDMR_BUF_WORK_IN, GDMR_BUF_WORK_OUT, GDMR_BUF_WORK_FLAG}) b.ensure(k, 4 * (2 * cap.triangles + 64));
+  } catch (const LimitError&) {
+    // The batch may then reach only as many triangles as the work lists serve (a growth halt asks for more).
+    const uint64_t work = std::min({b.buffer_bytes(GDMR_BUF_WORK_IN), b.buffer_bytes(GDMR_BUF_WORK_OUT),
+                                    b.buffer_bytes(GDMR_BUF_WORK_FLAG)}) / 4;
+    cap.triangles = std::min(cap.triangles, work > 128 ? (work - 64) / 2 : 0);
+  }
+  b.ensure(GDMR_BUF_SCAN, 8 * gpu_scan_tiles(cap.triangles));
+  // Candidate pools and winner records for a third of the triangles (a classify or a set that needs more halts the
+  // batch, which runs again after they grow: cheap early, when meshes are small and poor triangles many).
+  try {
+    b.ensure(GDMR_BUF_CANDS, 56 * (cap.triangles / 3));
+    b.ensure(GDMR_BUF_FOOTPRINT, 4 * 8 * (cap.triangles / 3));
+    b.ensure(GDMR_BUF_WINNERS, 16 * (cap.triangles / 3));
+  } catch (const LimitError&) {
+    // As above: the pools then grow when a classify or a set overflows them.
+  }
+  cap.work = std::min({b.buffer_bytes(GDMR_BUF_WORK_IN), b.buffer_bytes(GDMR_BUF_WORK_OUT), b.buffer_bytes(GDMR_BUF_WORK_FLAG)}) / 4;
+  cap.winners = b.buffer_bytes(GDMR_BUF_WINNERS) / 16;
+  return cap;
+}
+
+// Reads a batch's state block (read back after the submit): appends its completed iterations to `out` and acts on
+// its halt. Returns true when the batch is over (all iterations done, or a stop the driver must see); false when
+// the host must submit again (`iterations` and `room` then count what is left).
+template <class B>
+bool resident_outcome(B& b, const uint32_t* loop, uint32_t& iterations, uint64_t& room, ResidentBatch& out) {
+  const uint32_t done = loop[GDMR_LOOP_DONE];
+  for (uint32_t k = 0; k < done; ++k) {
+    out.iterations.push_back(resident_iteration(loop, k));
+    if (room != UINT64_MAX) room -= std::min<uint64_t>(room, out.iterations.back().winners);
+  }
+  iterations -= done;
+  b.set_counts(loop[GDMR_LOOP_NT], loop[GDMR_LOOP_NV]);
+  switch (loop[GDMR_LOOP_HALT]) {
+    case GDMR_HALT_NONE: return iterations == 0;
+    case GDMR_HALT_CONVERGED:
+    case GDMR_HALT_MEAN_QUALITY:
+      out.halt = loop[GDMR_LOOP_HALT] == GDMR_HALT_CONVERGED ? ResidentBatch::Halt::kConverged
+                                                             : ResidentBatch::Halt::kMeanQuality;
+      out.last_census = resident_iteration(loop, done).census;
+      return true;
+    case GDMR_HALT_STEINER: out.halt = ResidentBatch::Halt::kSteinerCap; return true;
+    case GDMR_HALT_GROW: {
+      b.mark_claims_dirty();  // the halt may have come after the claims
+      const GpuCounters c = b.read_counters();
+      if (c.pools_overflowed()) {  // twice what this classify wanted: the next iterations want more
+        b.ensure(GDMR_BUF_CANDS, uint64_t(56) * 2 * c.v[GDMR_CNT_CANDS] + 56);
+        b.ensure(GDMR_BUF_FOOTPRINT, uint64_t(4) * 2 * c.v[GDMR_CNT_FOOTPRINT] + 4);
+      }
+      if (loop[GDMR_LOOP_NEED_TRIS] > GDMR_MAX_TRIANGLES)
+        throw LimitError("mesh would exceed the 2^30 triangles an edge reference can address");
+      const uint64_t limit = resident_triangle_limit(b.max_dispatch_items());
+      if (loop[GDMR_LOOP_NEED_TRIS] > limit) resident_too_large(loop[GDMR_LOOP_NEED_TRIS], limit);
+      // With room for the iteration after as well (meshes grow by a similar factor each iteration).
+      auto ahead = [](uint64_t need, uint64_t now, uint64_t limit) {
+        need = std::max(need, now);
+        return static_cast<uint32_t>(std::min<uint64_t>(need + (need - std::min(need, now)) + 1024, limit));
+      };
+      try {
+        b.reserve(ahead(loop[GDMR_LOOP_NEED_VERTS], loop[GDMR_LOOP_NV], GDMR_NONE - 1),
+                  ahead(loop[GDMR_LOOP_NEED_TRIS], loop[GDMR_LOOP_NT], GDMR_MAX_TRIANGLES));
+      } catch (const LimitError&) {  // no room ahead: what this iteration needs, or the limit ends the run
+        b.reserve(std::max(loop[GDMR_LOOP_NEED_VERTS], loop[GDMR_LOOP_NV]), std::max(loop[GDMR_LOOP_NEED_TRIS], loop[GDMR_LOOP_NT]));
+      }
+      // Work lists for the triangles asked for (else the batch's capacity would not rise and it would halt again).
+      for (uint32_t k : {GDMR_BUF_WORK_IN, GDMR_BUF_WORK_OUT, GDMR_BUF_WORK_FLAG})
+        b.ensure(k, 4 * (2 * uint64_t(std::max(loop[GDMR_LOOP_NEED_TRIS], loop[GDMR_LOOP_NT])) + 64));
+      const uint64_t need_w = loop[GDMR_LOOP_NEED_WINNERS];
+      b.ensure(GDMR_BUF_WINNERS, 16 * 2 * need_w);
+      for (uint32_t k : {GDMR_BUF_WORK_IN, GDMR_BUF_WORK_OUT, GDMR_BUF_WORK_FLAG}) b.ensure(k, 4 * 6 * need_w);
+      return false;
+    }
+    case GDMR_HALT_FLIPS:
+      // The last iteration's recorded flip rounds ran out (an even number of them: its work list is in WORK_OUT).
+      b.swap_work(loop[GDMR_LOOP_PENDING_WORK]);
+      out.iterations.back().flips += b.flip_impl();
+      if (loop[GDMR_LOOP_CAPPED]) {
+        out.halt = ResidentBatch::Halt::kSteinerCap;
+        return true;
+      }
+      return iterations == 0;
+  }
+  throw std::logic_error("resident loop: a flip work list overflowed its capacity (halt " +
+                         std::to_string(loop[GDMR_LOOP_HALT]) + ")");
+}
+
+// The resident loop's batches, for either GPU host: reserve, then `submit(cap, init, iterations, loop)` records or
+// queues `iterations` iterations starting from the state block `init` and copies the block back into `loop`; the
+// outcome is read and acted on, and the host submits again until the iterations are done or a stop comes.
+template <class B, class Submit>
+void run_resident_batches(B& b, uint32_t iterations, uint64_t room, double stop, ResidentGrowth& growth,
+                          ResidentBatch& out, Submit&& submit) {
+  iterations = std::min(iterations, kMaxResidentBatch);
+  std::vector<uint32_t> loop(GDMR_LOOP_WORDS(kMaxResidentBatch));
+  while (iterations > 0) {
+    const ResidentCapacity cap = reserve_resident(b, iterations, growth);
+    submit(cap, resident_loop_block(b.num_triangles(), b.num_vertices(), room, stop, cap), iterations, loop.data());
+    ++out.submits;
+    const uint64_t before = b.num_triangles();
+    const size_t done_before = out.iterations.size();
+    const bool over = resident_outcome(b, loop.data(), iterations, room, out);
+    growth.observe(before, b.num_triangles(), static_cast<uint32_t>(out.iterations.size() - done_before));
+    if (over) return;
+  }
+}
+
+}  // namespace gdmr
