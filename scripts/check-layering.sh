@@ -41,7 +41,9 @@ rule $e/api "core/ io/ triangulate/ refine/ check/ backends/ api/"
 rule src/cli "api/ core/ io/ check/" "src/cli/run_job.cpp src/cli/progress.h src/cli/existing_mesh_input.h"
 # The viewer uses the engine and the API (its switches: api/cli_options.h), never the CLI program's sources.
 rule src/viewer "api/ core/ io/ triangulate/ refine/ check/ backends/vulkan/"
-rule src/python "api/ core/"
+# The Python module uses the API, and io/ for Triangle's output conventions its triangulate() reproduces
+# (boundary markers, -o2 nodes) as the CLI's writers do.
+rule src/python "api/ core/ io/"
 # A bare include resolves through an include path: the viewer must not reach the CLI's sources that way either.
 for f in $(find src/viewer -type f \( -name '*.h' -o -name '*.cpp' \) | sort); do
   for inc in $(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"/]*\)".*/\1/p' "$f"); do

@@ -16,7 +16,9 @@ void fp_add(uint t) {
   if (g_fp_count < GDMR_MAX_FOOTPRINT && !fp_contains(t)) g_fp[g_fp_count++] = t;
 }
 
-void grow_cavity(dvec2 p, uint seed0, uint seed1) {
+/* lens: encroachment's lens (rules_math.h encroaches) for p: pc.lens, or 0 (the diametral circle) for the point
+ * of a triangle that is too large (see classify_triangles.comp). */
+void grow_cavity(dvec2 p, uint seed0, uint seed1, double lens) {
   g_fp_count = 0u;
   g_encroached = GDMR_NONE;
   fp_add(seed0);
@@ -26,7 +28,7 @@ void grow_cavity(dvec2 p, uint seed0, uint seed1) {
     for (uint i = 0u; i < 3u; ++i) {
       uint e = GDMR_EDGE_REF(t, i);
       if (e_seg(e) != GDMR_NONE) {
-        if (g_encroached == GDMR_NONE && splittable(e) && encroaches(P(e_org(e)), P(e_dst(e)), p, pc.lens)) g_encroached = e;
+        if (g_encroached == GDMR_NONE && splittable(e) && encroaches(P(e_org(e)), P(e_dst(e)), p, lens)) g_encroached = e;
         continue;
       }
       uint tw = e_twin(e);
@@ -85,6 +87,6 @@ void emit_split(uint e) {
   if (p == P(a) || p == P(b)) return;  /* below floating-point resolution */
   if (!split_keeps_orientation(key, p)) return;  /* rounded too far off the edge */
   uint tw = e_twin(key);
-  grow_cavity(p, e_tri(key), tw == GDMR_NONE ? GDMR_NONE : e_tri(tw));
+  grow_cavity(p, e_tri(key), tw == GDMR_NONE ? GDMR_NONE : e_tri(tw), pc.lens);
   emit_candidate(p, dist2(P(a), P(b)), GDMR_CAND_SPLIT_SEGMENT, GDMR_LOC_ON_EDGE, key, key, s);
 }

@@ -33,13 +33,17 @@ void main() {
     emit_split(where_);
     return;
   }
+  /* The point of a triangle that is too large is held to the diametral circle, not the lens: area refinement
+   * fills the domain with points, and lens-allowed ones next to subsegments that are split later leave skinny
+   * triangles there that feed on themselves at high angle bounds (Triangle deletes such points; we do not). */
+  double lens = s.bad_area ? 0.0LF : pc.lens;
   uint loc;
   if (kind == LOC_ON_EDGE) {
     loc = GDMR_LOC_ON_EDGE;
-    grow_cavity(cc, e_tri(where_), e_tri(e_twin(where_)));
+    grow_cavity(cc, e_tri(where_), e_tri(e_twin(where_)), lens);
   } else {
     loc = GDMR_LOC_IN_TRIANGLE;
-    grow_cavity(cc, where_, GDMR_NONE);
+    grow_cavity(cc, where_, GDMR_NONE, lens);
   }
   if (g_encroached != GDMR_NONE) {
     atomicAdd(g_counters.v[GDMR_CNT_REJECTED], 1u);

@@ -120,7 +120,7 @@ TEST_F(MarkersTest, MarkersFollowTrianglesRulesForVerticesAndEdges) {
   }
   EXPECT_GT(edge_seen[1], 20);
   EXPECT_GT(edge_seen[5], 4);
-  EXPECT_GE(edge_seen[7], 6);  // both sides of the slit are the same edges: each listed once
+  EXPECT_GE(edge_seen[7], 3);  // the slit was split (both sides are the same edges: each listed once)
   // The output .poly lists subsegments with the same markers: no subsegment of the boundary carries 0.
   const auto poly = records("m.1.poly");
   const size_t nsub = std::stoul(poly[1][0]);

@@ -115,10 +115,10 @@ class CpuBackend final : public Backend {
     c.segment = s;
     c.priority = dist2(m.points[a], m.points[b]);
     const uint32_t seeds[2] = {GDMR_EDGE_TRI(e), tw == GDMR_NONE ? GDMR_NONE : GDMR_EDGE_TRI(tw)};
-    push_footprint(c, seeds, tw == GDMR_NONE ? 1 : 2, out);
+    push_footprint(c, seeds, tw == GDMR_NONE ? 1 : 2, out, rules_.lens);
   }
 
-  void push_footprint(Candidate& c, const uint32_t* seeds, int n, CandidateSet& out) {
+  void push_footprint(Candidate& c, const uint32_t* seeds, int n, CandidateSet& out, double lens) {
     c.fp_begin = static_cast<uint32_t>(out.footprint.size());
     ++cavity_round_;
     if (cavity_stamp_.size() < m_->num_triangles()) cavity_stamp_.resize(m_->num_triangles() * 2, 0);
@@ -127,7 +127,7 @@ class CpuBackend final : public Backend {
       cavity_round_ = 1;
     }
     enc_.clear();
-    cavity(*m_, c.point, seeds, n, out.footprint, enc_, cavity_stamp_, cavity_round_, rules_.lens);
+    cavity(*m_, c.point, seeds, n, out.footprint, enc_, cavity_stamp_, cavity_round_, lens);
     c.fp_count = static_cast<uint32_t>(out.footprint.size()) - c.fp_begin;
     c.new_triangles = c.loc == GDMR_LOC_ON_EDGE && m_->twin(c.where) == GDMR_NONE ? 1 : 2;
     out.cands.push_back(c);
@@ -205,7 +205,10 @@ class CpuBackend final : public Backend {
       }
       k.where = loc.where;
       const size_t mark = out->footprint.size();
-      push_footprint(k, seeds, ns, *out);
+      // The point of a triangle that is too large is held to the diametral circle, not the lens: area refinement
+      // fills the domain with points, and lens-allowed ones next to subsegments that are split later leave
+      // skinny triangles there that feed on themselves at high angle bounds (Triangle deletes such points).
+      push_footprint(k, seeds, ns, *out, bad_area ? 0.0 : rules_.lens);
       // A Steiner point that encroaches a splittable subsegment is rejected; the subsegment is split instead.
       uint32_t split = GDMR_NONE;
       for (uint32_t e : enc_)

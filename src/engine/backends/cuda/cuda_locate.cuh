@@ -77,7 +77,8 @@ struct Cavity {
     if (count < GDMR_MAX_FOOTPRINT && !contains(t)) fp[count++] = t;
   }
 
-  __device__ void grow(const DeviceMesh& m, double2 p, u32 seed0, u32 seed1) {
+  // lens: encroachment's lens for p (m.pc.lens, or 0 for the point of a triangle that is too large).
+  __device__ void grow(const DeviceMesh& m, double2 p, u32 seed0, u32 seed1, double lens) {
     count = 0u;
     encroached = GDMR_NONE;
     add(seed0);
@@ -87,7 +88,7 @@ struct Cavity {
       for (u32 i = 0u; i < 3u; ++i) {
         const u32 e = GDMR_EDGE_REF(t, i);
         if (m.e_seg(e) != GDMR_NONE) {
-          if (encroached == GDMR_NONE && splittable(m, e) && encroaches(m.P(m.e_org(e)), m.P(m.e_dst(e)), p, m.pc.lens))
+          if (encroached == GDMR_NONE && splittable(m, e) && encroaches(m.P(m.e_org(e)), m.P(m.e_dst(e)), p, lens))
             encroached = e;
           continue;
         }
@@ -151,7 +152,7 @@ __device__ inline void emit_split(const DeviceMesh& m, Cavity& cav, u32 e) {
   if (same_point(p, m.P(a)) || same_point(p, m.P(b))) return;  // below floating-point resolution
   if (!split_keeps_orientation(m, key, p)) return;                // rounded too far off the edge
   const u32 tw = m.e_twin(key);
-  cav.grow(m, p, DeviceMesh::e_tri(key), tw == GDMR_NONE ? GDMR_NONE : DeviceMesh::e_tri(tw));
+  cav.grow(m, p, DeviceMesh::e_tri(key), tw == GDMR_NONE ? GDMR_NONE : DeviceMesh::e_tri(tw), m.pc.lens);
   emit_candidate(m, cav, p, dist2(m.P(a), m.P(b)), GDMR_CAND_SPLIT_SEGMENT, GDMR_LOC_ON_EDGE, key, key, s);
 }
 

@@ -89,15 +89,17 @@ __device__ void classify_triangles_item(const DeviceMesh& m, const u32 t) {
     emit_split(m, cav, where);
     return;
   }
+  // A triangle that is too large: its point is held to the diametral circle (classify_triangles.comp says why).
+  const double lens = s.bad_area ? 0.0 : m.pc.lens;
   u32 loc;
   if (kind == kLocOnEdge) {
     loc = GDMR_LOC_ON_EDGE;
     // An unconstrained edge always has a twin in a valid mesh; the GLSL seeds e_tri(twin) unguarded.
     const u32 tw = m.e_twin(where);
-    cav.grow(m, cc, DeviceMesh::e_tri(where), tw == GDMR_NONE ? GDMR_NONE : DeviceMesh::e_tri(tw));
+    cav.grow(m, cc, DeviceMesh::e_tri(where), tw == GDMR_NONE ? GDMR_NONE : DeviceMesh::e_tri(tw), lens);
   } else {
     loc = GDMR_LOC_IN_TRIANGLE;
-    cav.grow(m, cc, where, GDMR_NONE);
+    cav.grow(m, cc, where, GDMR_NONE, lens);
   }
   if (cav.encroached != GDMR_NONE) {
     atomicAdd(&m.counters[GDMR_CNT_REJECTED], 1u);
