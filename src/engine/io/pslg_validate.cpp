@@ -345,7 +345,9 @@ class Validator {
     std::map<std::pair<double, double>, uint32_t> at_point;
     for (uint32_t v = 0; v < p_.points.size(); ++v) at_point.emplace(std::pair(p_.points[v].x, p_.points[v].y), v);
     Warnings w(warnings_, "segment crossings split");
-    for (const auto& [s, t] : crossings) {
+    for (const auto& st : crossings) {
+      const uint32_t s = st.first, t = st.second;  // plain names: the warning's lambda captures them (clang 14
+                                                   // cannot capture structured bindings)
       const Segment g = p_.segments[s], h = p_.segments[t];
       Vec2 q;
       if (!crossing_point(p_.points[g.a], p_.points[g.b], p_.points[h.a], p_.points[h.b], q))
