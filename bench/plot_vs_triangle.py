@@ -22,10 +22,11 @@ def main():
     for a in assets:
         pts = [(float(r["switches"][3:]), r) for r in rows if r["asset"] == a]
         pts.sort(key=lambda p: p[0])
-        xs = [q for q, r in pts if r["ratio"]]
-        ys = [min(float(r["ratio"]), top) for q, r in pts if r["ratio"]]
+        ok = [(q, r) for q, r in pts if r["ratio"] and r["status"] == "ok"]
+        xs = [q for q, r in ok]
+        ys = [min(float(r["ratio"]), top) for q, r in ok]
         line, = ax.plot(xs, ys, marker="o", ms=3, label=a)
-        dnf = [q for q, r in pts if not r["ratio"] and not r["triangle_1.6_triangles"].startswith("no_")]
+        dnf = [q for q, r in pts if r["status"] != "ok" and not r["triangle_1.6_triangles"].startswith("no_")]
         ax.plot(dnf, [top] * len(dnf), "x", color=line.get_color(), ms=8)
     ax.axhline(1.0, color="black", lw=0.8)
     ax.set_xlabel("-q bound (degrees), no area bound")
