@@ -21,6 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::vector<std::string> warnings;
     validate_pslg(p, warnings);
     InitialTriangulation init = triangulate(p, {});
+    drop_segments(p, init.dropped_segments);  // segments outside the domain are dropped, as the CLI does
     RefineOptions opt;
     opt.quality = true;
     opt.min_angle_deg = 25;
