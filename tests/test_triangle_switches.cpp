@@ -138,9 +138,11 @@ TEST_F(SwitchesTest, SecondOrderElementsUseTrianglesNodeOrder) {
 
 TEST_F(SwitchesTest, CtrlCStopsWithStatus130AndNoFiles) {
   // Long enough on the cpu backend (millions of triangles) that the interrupt after 1.5 s lands mid-refinement.
+  // --foreground: one SIGINT to gdmr alone, as a terminal's Ctrl-C sends it (without it timeout signals its whole
+  // process group as well, a second SIGINT that, by design, ends the program at once).
   const CliResult r = gdmr("-pq30a0.00005 --output " + q("big") + " --stats " + q("big.json") + " '" +
                          std::string(GDMR_ASSETS_DIR) + "/lake_superior.poly'",
-                     "timeout --preserve-status -s INT 1.5 ");
+                     "timeout --foreground --preserve-status -s INT 1.5 ");
   EXPECT_EQ(r.status, 130) << r.err;
   EXPECT_NE(r.err.find("gdmr: interrupted"), std::string::npos) << r.err;
   for (const char* f : {"big.node", "big.ele", "big.poly", "big.json"}) EXPECT_FALSE(fs::exists(path(f))) << f;
