@@ -22,22 +22,21 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 }
 
 // Strict conversions: Triangle's strtod would read "30.5.5" as 30.5; a typo like that should not pass silently.
-double to_double(const std::string& s, const std::string& what) {
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v))
-    throw UsageError(what + ": '" + s + "' is not a number");
-  return v;
+// The API's strict conversions (api/triangle_switches.h), reported as command-line usage errors.
+double number(const std::string& s, const std::string& what) {
+  try {
+    return to_double(s, what);
+  } catch (const OptionError& e) {
+    throw UsageError(e.what());
+  }
 }
 
-int64_t to_count(const std::string& s, const std::string& what) {
-  char* end = nullptr;
-  errno = 0;
-  const long long v = std::strtoll(s.c_str(), &end, 10);
-  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || v < 0)
-    throw UsageError(what + ": '" + s + "' is not a non-negative whole number");
-  return static_cast<int64_t>(v);
+int64_t count(const std::string& s, const std::string& what) {
+  try {
+    return to_count(s, what);
+  } catch (const OptionError& e) {
+    throw UsageError(e.what());
+  }
 }
 
 // The letters are parsed by the API (api/triangle_switches.h, shared with Python's gdmr.triangulate); the
@@ -159,9 +158,9 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
       if (name == "backend") {
         o.backend = needs_value();
       } else if (name == "device") {
-        o.device = static_cast<int>(to_count(needs_value(), "--device"));
+        o.device = static_cast<int>(count(needs_value(), "--device"));
       } else if (name == "gpu-memory") {
-        o.gpu_memory_mib = to_count(needs_value(), "--gpu-memory");
+        o.gpu_memory_mib = count(needs_value(), "--gpu-memory");
         if (o.gpu_memory_mib == 0) throw UsageError("--gpu-memory 0: the budget must be at least 1 MiB");
       } else if (name == "profile") {
         no_value();
@@ -197,7 +196,7 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
         o.resident = v == "resident";
       } else if (name == "batch") {
         const std::string v = needs_value();
-        const int64_t b = to_count(v, "--batch");
+        const int64_t b = count(v, "--batch");
         if (b < 1 || b > 64) throw UsageError("--batch " + v + ": iterations per submit, 1 to 64");
         o.resident_batch = static_cast<uint32_t>(b);
       } else if (name == "no-shells") {
@@ -211,11 +210,11 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
         o.diametral_lenses = false;
       } else if (name == "mean-quality") {
         const std::string v = needs_value();
-        o.mean_quality = to_double(v, "--mean-quality");
+        o.mean_quality = number(v, "--mean-quality");
         if (!(o.mean_quality > 0 && o.mean_quality <= 1))
           throw UsageError("--mean-quality " + v + ": the mean quality lies in (0, 1]");
       } else if (name == "max-iterations") {
-        o.max_iterations = to_count(needs_value(), "--max-iterations");
+        o.max_iterations = count(needs_value(), "--max-iterations");
       } else if (name == "strict-segments") {
         no_value();
         o.strict_segments = true;
@@ -228,11 +227,11 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
         o.size_mesh = needs_value();
       } else if (name == "size-boundary" || name == "size-max" || name == "gradation") {
         const std::string v = needs_value();
-        const double x = to_double(v, "--" + name);
+        const double x = number(v, "--" + name);
         if (!(x > 0)) throw UsageError("--" + name + " " + v + ": must be positive");
         (name == "size-boundary" ? o.size_boundary : name == "size-max" ? o.size_max : o.gradation) = x;
       } else if (name == "size-grid") {
-        o.size_grid = to_count(needs_value(), "--size-grid");
+        o.size_grid = count(needs_value(), "--size-grid");
         if (o.size_grid < 2 || o.size_grid > 8192) throw UsageError("--size-grid: between 2 and 8192 nodes");
       } else if (name == "help") {
         no_value();

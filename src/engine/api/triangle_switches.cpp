@@ -32,24 +32,6 @@ std::string take_number(const std::string& w, size_t& i, bool allow_exponent) {
   return s;
 }
 
-// Strict conversions: Triangle's strtod would read "30.5.5" as 30.5; a typo like that should not pass silently.
-double to_double(const std::string& s, const std::string& what) {
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v))
-    throw OptionError(what + ": '" + s + "' is not a number");
-  return v;
-}
-
-int64_t to_count(const std::string& s, const std::string& what) {
-  char* end = nullptr;
-  errno = 0;
-  const long long v = std::strtoll(s.c_str(), &end, 10);
-  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || v < 0)
-    throw OptionError(what + ": '" + s + "' is not a non-negative whole number");
-  return static_cast<int64_t>(v);
-}
 
 // Triangle switches gdmr knows but does not implement: refusing them with the reason beats silently producing a
 // different mesh than the user expects. Each text is the whole message.
@@ -69,6 +51,25 @@ const char* unsupported_reason(char c) {
 }
 
 }  // namespace
+
+// Strict conversions: Triangle's strtod would read "30.5.5" as 30.5; a typo like that should not pass silently.
+double to_double(const std::string& s, const std::string& what) {
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v))
+    throw OptionError(what + ": '" + s + "' is not a number");
+  return v;
+}
+
+int64_t to_count(const std::string& s, const std::string& what) {
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(s.c_str(), &end, 10);
+  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || v < 0)
+    throw OptionError(what + ": '" + s + "' is not a non-negative whole number");
+  return static_cast<int64_t>(v);
+}
 
 void parse_triangle_switches(const std::string& w, const std::string& word, TriangleSwitches& o) {
   int y_count = 0;

@@ -44,6 +44,11 @@ struct TriangleSwitches {
 // -L -w -W: the message says what it is and what to use), or a bad number.
 void parse_triangle_switches(const std::string& letters, const std::string& word, TriangleSwitches& s);
 
+// Strict number conversions for switch values (Triangle's strtod would read "30.5.5" as 30.5): the whole string
+// must be a finite number / a non-negative whole number, else OptionError "<what>: '<s>' is not ...".
+double to_double(const std::string& s, const std::string& what);
+int64_t to_count(const std::string& s, const std::string& what);
+
 // The bounds and rules the switches ask for, as MeshOptions (backend and device left at their defaults).
 MeshOptions mesh_options(const TriangleSwitches& s);
 
