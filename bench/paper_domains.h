@@ -61,10 +61,11 @@ inline RefineOptions paper_options(PaperStop stop, bool shells, double max_area)
   RefineOptions o;
   o.quality = true;
   o.concentric_shells = shells;
-  // The paper's rule: plain circumcentres, encroachment by diametral circles (gdmr's defaults are Triangle's
-  // off-centres and lenses; docs/PAPER.md says so).
+  // The paper's rule: plain circumcentres, encroachment by diametral circles, worst triangles first (gdmr's
+  // defaults are Triangle's off-centres, lenses and shortest-edge-first order; docs/PAPER.md says so).
   o.off_centres = false;
   o.diametral_lenses = false;
+  o.graded_order = false;  // and the paper's order: the worst triangles first
   if (stop == PaperStop::kPaper) {
     o.min_angle_deg = 20.7;
     o.mean_quality_stop = 0.8;

@@ -41,6 +41,21 @@ void grow_cavity(dvec2 p, uint seed0, uint seed1, double lens) {
   }
 }
 
+/* The graded order's spacing (GDMR_GRADED_RINGS in layout.h): `rings` rings of neighbouring triangles appended to
+ * the footprint, breadth-first, up to GDMR_MAX_FOOTPRINT. Mirrors add_rings in src/engine/backends/cpu/locate.cpp. */
+void add_rings(uint rings) {
+  uint lo = 0u;
+  for (uint r = 0u; r < rings; ++r) {
+    uint hi = g_fp_count;
+    for (uint k = lo; k < hi; ++k)
+      for (uint i = 0u; i < 3u; ++i) {
+        uint tw = e_twin(GDMR_EDGE_REF(g_fp[k], i));
+        if (tw != GDMR_NONE) fp_add(e_tri(tw));
+      }
+    lo = hi;
+  }
+}
+
 /* Appends a candidate with the current footprint. */
 void emit_candidate(dvec2 p, double priority, uint kind, uint loc, uint where_, uint source, uint segment) {
   uint idx = atomicAdd(g_counters.v[GDMR_CNT_CANDS], 1u);

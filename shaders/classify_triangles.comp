@@ -23,7 +23,8 @@ void main() {
   /* A poor triangle too small for its coordinates gets no candidate (rules_math.h below_resolution). */
   if (below_resolution(P(tv(t, 0u)), P(tv(t, 1u)), P(tv(t, 2u)), s.sh)) return;
   dvec2 cc = steiner_point(P(tv(t, 0u)), P(tv(t, 1u)), P(tv(t, 2u)), pc.off_constant);
-  double priority = max(s.bad_angle ? s.re2 / pc.ratio_bound2 : 0.0LF, s.bad_area ? s.sh.area / s.amax : 0.0LF);
+  bool graded = (pc.flags & GDMR_PF_GRADED) != 0u;
+  double priority = triangle_priority(graded, s.bad_angle, s.bad_area, s.re2, pc.ratio_bound2, s.sh, s.amax);
   uint where_;
   uint kind = locate_from(t, cc, where_);
   if (kind == LOC_LOST || kind == LOC_ON_VERTEX) return;
@@ -50,5 +51,6 @@ void main() {
     emit_split(g_encroached);
     return;
   }
+  if (graded) add_rings(GDMR_GRADED_RINGS);
   emit_candidate(cc, priority, GDMR_CAND_CIRCUMCENTER, loc, where_, t, GDMR_NONE);
 }

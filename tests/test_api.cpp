@@ -147,9 +147,9 @@ TEST(Api, SteppingGivesTheSameMeshAsRunningAndTheCallbackSeesEveryIteration) {
   EXPECT_EQ(a.vertices, b.vertices);
   EXPECT_EQ(a.triangles, b.triangles);
   EXPECT_EQ(a.segments, b.segments);
-  // The CLI's summary for the same run (docs/CLI.md): 95 triangles, 78 vertices.
-  EXPECT_EQ(a.num_triangles(), 95u);
-  EXPECT_EQ(a.num_vertices(), 78u);
+  // The CLI's summary for the same run (docs/CLI.md): 99 triangles, 80 vertices.
+  EXPECT_EQ(a.num_triangles(), 99u);
+  EXPECT_EQ(a.num_vertices(), 80u);
   EXPECT_TRUE(ran.check().ok) << ran.check().summary();
 }
 

@@ -129,8 +129,8 @@ class StepAndObserve(unittest.TestCase):
         self.assertEqual(len(seen), steps)
         self.assertEqual(seen[-1], len(ran.triangles))
         np.testing.assert_array_equal(stepped.result().triangles, ran.triangles)
-        # docs/CLI.md's summary of gdmr -pq30 assets/key.poly: 7 iterations, 95 triangles, 78 vertices.
-        self.assertEqual((steps, len(ran.triangles), len(ran.vertices)), (7, 95, 78))
+        # docs/CLI.md's summary of gdmr -pq30 assets/key.poly: 11 iterations, 99 triangles, 80 vertices.
+        self.assertEqual((steps, len(ran.triangles), len(ran.vertices)), (11, 99, 80))
 
     def test_returning_false_stops_the_run(self):
         m = gdmr.Mesher(SQUARE, SQUARE_SEGMENTS, HOLE, min_angle=30, max_area=0.001, backend="cpu")

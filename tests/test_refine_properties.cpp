@@ -195,8 +195,8 @@ TEST_P(RefineProperties, SteinerCapIsExact) {
   const Pslg p = load_asset("airfoil");
   RefineOptions o;
   o.quality = true;
-  o.min_angle_deg = 33;  // needs ~950 points with off-centres
-  for (int64_t cap : {0, 1, 7, 100, 500}) {
+  o.min_angle_deg = 33;  // needs about 340 points with off-centres in the graded order
+  for (int64_t cap : {0, 1, 7, 100, 300}) {
     SCOPED_TRACE("-S" + std::to_string(cap));
     InitialTriangulation init = triangulate(p, {});
     const uint32_t before = init.mesh.num_vertices();

@@ -96,6 +96,7 @@ RefineOptions refine_options(const CliOptions& o) {
   r.regional_areas = o.regional_areas;
   r.concentric_shells = o.concentric_shells;
   r.off_centres = o.off_centres;
+  r.graded_order = o.graded_order;
   r.diametral_lenses = o.diametral_lenses && !o.conforming;  // -D: every diametral circle empty
   r.device_mis = o.device_mis;
   r.resident = o.resident;

@@ -99,6 +99,8 @@ Keywords parse_keywords(const char* fn, const py::kwargs& kw, bool run_keywords)
       o.concentric_shells = keyword<bool>(fn, key, value, "True or False");
     } else if (key == "off_centres") {
       o.off_centres = keyword<bool>(fn, key, value, "True or False");
+    } else if (key == "graded_order") {
+      o.graded_order = keyword<bool>(fn, key, value, "True or False");
     } else if (key == "diametral_lenses") {
       o.diametral_lenses = keyword<bool>(fn, key, value, "True or False");
     } else if (key == "no_steiner_on_segments") {
@@ -185,6 +187,7 @@ Options (keywords; all optional):
   shells=True            False: split segments at midpoints only (--no-shells)
   off_centres=True       False: plain circumcentres of poor triangles (--circumcentres)
   diametral_lenses=True  False: encroachment by diametral circles (--diametral-circles)
+  graded_order=True      False: worst triangles first even without an area bound (--worst-first)
   no_steiner_on_segments=0  1: no Steiner points on boundary segments (-Y); 2: on any segment (-YY)
   max_steiner=None       at most this many Steiner points (-S<n>)
   max_iterations=None    at most this many iterations (--max-iterations)

@@ -85,6 +85,7 @@ ViewerArgs parse_viewer_args(const std::vector<std::string>& args) {
   r.regional_areas = o.regional_areas;
   r.concentric_shells = o.concentric_shells;
   r.off_centres = o.off_centres;
+  r.graded_order = o.graded_order;
   r.diametral_lenses = o.diametral_lenses && !o.conforming;
   r.no_boundary_steiner = o.no_boundary_steiner;
   r.max_steiner = o.max_steiner;
@@ -137,7 +138,7 @@ Viewer options:
                       picture is reused)
   --validation        enable the Khronos validation layer
 gdmr switches (see gdmr -h and docs/CLI.md): -q[deg] -a[area] -D -c -Y -S[n] -z -e -n -A, --backend vulkan|cpu,
-  --no-shells, --circumcentres, --diametral-circles, --mean-quality Q, --max-iterations N, --output BASE (save name), --vtu FILE (save name).
+  --no-shells, --circumcentres, --diametral-circles, --worst-first, --mean-quality Q, --max-iterations N, --output BASE (save name), --vtu FILE (save name).
   Without -q, -a, -D or --mean-quality the viewer refines with -q (20.7 degrees).
 Mouse: drag to pan, wheel to zoom toward the cursor. Keys: space run/pause, N step, R restart, F fit, W wireframe.
   -C/--check checks the mesh after a --screenshot (also a button in the Save panel).

@@ -205,6 +205,9 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
       } else if (name == "circumcentres" || name == "circumcenters") {
         no_value();
         o.off_centres = false;
+      } else if (name == "worst-first") {
+        no_value();
+        o.graded_order = false;
       } else if (name == "diametral-circles") {
         no_value();
         o.diametral_lenses = false;
@@ -310,6 +313,8 @@ Long options:
   --no-shells         split segments at midpoints only (no concentric shells at small input angles)
   --circumcentres     insert plain circumcentres of poor triangles (the seed paper's rule) instead of off-centres
   --diametral-circles a subsegment is encroached inside its diametral circle (default with -q: its diametral lens)
+  --worst-first       with -q and no area bound, take the worst triangles first (default there: the shortest
+                      edge first, the iteration's points kept two triangles apart, as Triangle's order grades)
   --mis host|device   independent sets: greedy on the host (the paper's, default) or claim passes on the device
   --loop resident|passes  with --mis device on a GPU backend: whole iterations recorded on the GPU, the host
                       reading one small state block per batch (resident, default), or the host driving each pass

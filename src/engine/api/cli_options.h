@@ -60,6 +60,7 @@ struct CliOptions {
   bool concentric_shells = true;  // --no-shells clears it
   bool off_centres = true;        // --circumcentres clears it
   bool diametral_lenses = true;   // --diametral-circles clears it (and -D)
+  bool graded_order = true;       // --worst-first clears it
   bool device_mis = false;        // --mis device
   bool resident = true;           // --loop resident|passes (with --mis device)
   uint32_t resident_batch = 8;    // --batch N

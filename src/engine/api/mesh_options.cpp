@@ -61,6 +61,7 @@ RefineOptions refine_options(const MeshOptions& o) {
   r.regional_areas = o.regional_areas;
   r.concentric_shells = o.concentric_shells;
   r.off_centres = o.off_centres;
+  r.graded_order = o.graded_order;
   r.diametral_lenses = o.diametral_lenses && !o.conforming;  // -D: every diametral circle empty
   r.no_boundary_steiner = o.no_steiner_on_segments;
   r.max_steiner = o.max_steiner;

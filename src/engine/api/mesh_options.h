@@ -33,6 +33,7 @@ struct MeshOptions {
   bool concentric_shells = true;  // false: split segments at midpoints only (--no-shells)
   bool off_centres = true;        // false: plain circumcentres of poor triangles (--circumcentres)
   bool diametral_lenses = true;   // false: encroachment by diametral circles (--diametral-circles; always with -D)
+  bool graded_order = true;       // false: worst triangles first even without an area bound (--worst-first)
   int no_steiner_on_segments = 0; // 1: none on boundary segments (-Y); 2: none on any segment (-YY)
   int64_t max_steiner = -1;       // >= 0: at most this many Steiner points (-S<n>)
   int64_t max_iterations = -1;    // >= 0: at most this many iterations (--max-iterations)

@@ -94,6 +94,13 @@
 #define GDMR_PF_SIZING 16u      /* a sizing field bounds triangle areas (GDMR_BUF_SIZING) */
 #define GDMR_PF_RESIDENT 32u    /* the GPU-resident loop: item counts come from the LOOP block (see pass_n) */
 #define GDMR_PF_SWAP_WORK 64u   /* work_in and work_out trade places (the resident loop's odd flip rounds) */
+#define GDMR_PF_GRADED 128u     /* graded order (core/refine_options.h graded()): shortest edge first, spaced */
+
+/* In the graded order, a poor triangle's footprint is its cavity plus this many rings of neighbouring triangles
+ * (crossing subsegments, capped with the cavity at GDMR_MAX_FOOTPRINT), so no two Steiner points of one
+ * iteration land within two triangles of each other: inserted together, such points leave an edge far shorter
+ * than their neighbourhood, which the shortest-first order then refines around before anything else. */
+#define GDMR_GRADED_RINGS 2u
 
 /* ---- The sizing grid (refine/sizing_field.h) ----------------------------------------------------------------
  * A regular lattice of target edge lengths h, bilinearly interpolated. The buffer holds GDMR_SIZING_HEADER

@@ -21,6 +21,10 @@ struct RefineOptions {
   // With -q, a subsegment is encroached only by a point inside its diametral lens (Shewchuk's; Triangle's default
   // for quality meshing); false (--diametral-circles, and always with -D): inside its diametral circle.
   bool diametral_lenses = true;
+  // With -q and no area bound: poor triangles with the shortest edge go first, and the Steiner points of one
+  // iteration are kept two triangles apart (graded() below), which grades the mesh as
+  // Triangle's sequential order does; false (--worst-first): the worst triangles first, footprints the cavities.
+  bool graded_order = true;
   int no_boundary_steiner = 0;    // -Y: 1 = no Steiner points on boundary segments, 2 (-YY) = on any segment
   int64_t max_steiner = -1;       // -S<n>: cap on inserted points (< 0: none)
   int64_t max_iterations = -1;    // --max-iterations (< 0: none)
@@ -41,6 +45,12 @@ struct RefineOptions {
   // same rule pass by pass: the meshes are the same either way.
   bool resident = true;
   uint32_t resident_batch = 8;  // --batch: iterations recorded per submit in the resident loop (>= 1)
+
+  // Whether the graded order (core/rules_math.h triangle_priority, GDMR_GRADED_RINGS) applies: where the angle
+  // bound alone sets the mesh size, -q without -a, regional bounds or a sizing field. Where an area bound is in
+  // force the worst triangles go first: area refinement makes the mesh nearly uniform, the meshes are already
+  // smaller than Triangle's there, and shortest-first would take hundreds of iterations to sweep the scales.
+  bool graded() const { return quality && graded_order && !(max_area > 0) && !regional_areas && !sizing; }
 };
 
 }  // namespace gdmr

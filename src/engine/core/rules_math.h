@@ -127,6 +127,27 @@ GDMR_FN GDMR_REAL2 steiner_point(GDMR_REAL2 a, GDMR_REAL2 b, GDMR_REAL2 c, doubl
   return GDMR_MAKE2(rx, ry);
 }
 
+/* The order in which poor triangles' points are taken (larger first; the MIS breaks ties by source id).
+ * Worst first (the paper's order, and whenever an area bound is in force): the larger of the triangle's excess
+ * over the radius-edge bound and over its area bound. Graded (pure angle bounds): the shortest edge first, the
+ * order of Triangle's queue of bad triangles. Refining small features before the triangles around them lets the
+ * mesh grade outwards from them; worst first refines coarse skinny triangles that the small features' refinement
+ * later splits again, which made meshes 1.2 to 4.6 times Triangle's at 30 to 34 degrees. */
+GDMR_FN double triangle_priority(bool graded, bool bad_angle, bool bad_area, double re2, double ratio_bound2, Shape s,
+                                 double amax) {
+  GDMR_PRECISE double p = 0.0;
+  if (graded) {
+    p = 1.0 / shortest2(s);
+    return p;
+  }
+  if (bad_angle) p = re2 / ratio_bound2;
+  if (bad_area) {
+    GDMR_PRECISE double q = s.area / amax;
+    p = GDMR_MAX(p, q);
+  }
+  return p;
+}
+
 /* Does p encroach upon subsegment (a, b)? Inside its diametral circle (the angle apb is obtuse) and, with lens > 0,
  * inside its diametral lens too: the angle apb is at least 180 - 2 theta degrees, where lens = cos^2(2 theta)
  * (Shewchuk's lenses, Triangle's test for quality meshing, which keeps the angle guarantee and splits fewer

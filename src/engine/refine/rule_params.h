@@ -12,11 +12,14 @@ struct RuleParams {
   double ratio_bound2 = INFINITY;  // squared radius-edge bound 1 / (4 sin^2 theta); +inf without -q
   double off_constant = 0;         // steiner_point's off: 0.475 cot(theta / 2) with off-centres, 0: circumcentres
   double lens = 0;                 // encroaches' lens: cos^2(2 theta) with diametral lenses, 0: diametral circles
+  bool graded = false;             // RefineOptions::graded(): shortest edge first, footprints spaced (GDMR_PF_GRADED)
 };
+
 
 inline RuleParams rule_params(const RefineOptions& opt) {
   RuleParams r;
   if (!opt.quality) return r;  // no angle bound: circumcentres (area refinement) and diametral circles
+  r.graded = opt.graded();
   const double theta = opt.min_angle_deg * M_PI / 180.0;
   const double s = std::sin(theta);
   r.ratio_bound2 = 1.0 / (4.0 * s * s);

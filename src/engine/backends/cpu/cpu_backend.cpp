@@ -118,7 +118,8 @@ class CpuBackend final : public Backend {
     push_footprint(c, seeds, tw == GDMR_NONE ? 1 : 2, out, rules_.lens);
   }
 
-  void push_footprint(Candidate& c, const uint32_t* seeds, int n, CandidateSet& out, double lens) {
+  // rings: the graded order's spacing (add_rings), for triangles' points only.
+  void push_footprint(Candidate& c, const uint32_t* seeds, int n, CandidateSet& out, double lens, uint32_t rings = 0) {
     c.fp_begin = static_cast<uint32_t>(out.footprint.size());
     ++cavity_round_;
     if (cavity_stamp_.size() < m_->num_triangles()) cavity_stamp_.resize(m_->num_triangles() * 2, 0);
@@ -128,6 +129,7 @@ class CpuBackend final : public Backend {
     }
     enc_.clear();
     cavity(*m_, c.point, seeds, n, out.footprint, enc_, cavity_stamp_, cavity_round_, lens);
+    if (rings > 0) add_rings(*m_, rings, c.fp_begin, out.footprint, cavity_stamp_, cavity_round_);
     c.fp_count = static_cast<uint32_t>(out.footprint.size()) - c.fp_begin;
     c.new_triangles = c.loc == GDMR_LOC_ON_EDGE && m_->twin(c.where) == GDMR_NONE ? 1 : 2;
     out.cands.push_back(c);
@@ -175,7 +177,7 @@ class CpuBackend final : public Backend {
       k.kind = GDMR_CAND_CIRCUMCENTER;
       k.point = steiner_point(a, b, c, rules_.off_constant);
       k.source = t;
-      k.priority = std::max(bad_angle ? re2 / rules_.ratio_bound2 : 0.0, bad_area ? sh.area / amax : 0.0);
+      k.priority = triangle_priority(rules_.graded, bad_angle, bad_area, re2, rules_.ratio_bound2, sh.rules(), amax);
       const Location loc = locate_from(m, t, k.point);
       uint32_t seeds[2];
       int ns = 1;
@@ -208,7 +210,7 @@ class CpuBackend final : public Backend {
       // The point of a triangle that is too large is held to the diametral circle, not the lens: area refinement
       // fills the domain with points, and lens-allowed ones next to subsegments that are split later leave
       // skinny triangles there that feed on themselves at high angle bounds (Triangle deletes such points).
-      push_footprint(k, seeds, ns, *out, bad_area ? 0.0 : rules_.lens);
+      push_footprint(k, seeds, ns, *out, bad_area ? 0.0 : rules_.lens, rules_.graded ? GDMR_GRADED_RINGS : 0);
       // A Steiner point that encroaches a splittable subsegment is rejected; the subsegment is split instead.
       uint32_t split = GDMR_NONE;
       for (uint32_t e : enc_)

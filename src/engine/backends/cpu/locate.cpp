@@ -67,4 +67,22 @@ void cavity(const Mesh& m, Vec2 p, const uint32_t* seeds, int num_seeds, std::ve
   }
 }
 
+void add_rings(const Mesh& m, uint32_t rings, size_t begin, std::vector<uint32_t>& out, std::vector<uint32_t>& stamp,
+               uint32_t round) {
+  size_t lo = begin;
+  for (uint32_t r = 0; r < rings; ++r) {
+    const size_t hi = out.size();
+    for (size_t k = lo; k < hi; ++k)
+      for (uint32_t i = 0; i < 3; ++i) {
+        const uint32_t tw = m.twin(GDMR_EDGE_REF(out[k], i));
+        if (tw == GDMR_NONE) continue;
+        const uint32_t u = GDMR_EDGE_TRI(tw);
+        if (stamp[u] == round || out.size() - begin >= GDMR_MAX_FOOTPRINT) continue;
+        stamp[u] = round;
+        out.push_back(u);
+      }
+    lo = hi;
+  }
+}
+
 }  // namespace gdmr

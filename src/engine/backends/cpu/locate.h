@@ -23,4 +23,10 @@ Location locate_from(const Mesh& m, uint32_t start, Vec2 p);
 void cavity(const Mesh& m, Vec2 p, const uint32_t* seeds, int num_seeds, std::vector<uint32_t>& out,
             std::vector<uint32_t>& encroached, std::vector<uint32_t>& stamp, uint32_t round, double lens);
 
+// The graded order's spacing (GDMR_GRADED_RINGS in core/layout.h): appends `rings` rings of neighbouring triangles
+// to the footprint out[begin ..), breadth-first in the GPU passes' order, until the footprint holds
+// GDMR_MAX_FOOTPRINT triangles. `stamp`/`round` are the cavity's (its triangles are marked).
+void add_rings(const Mesh& m, uint32_t rings, size_t begin, std::vector<uint32_t>& out, std::vector<uint32_t>& stamp,
+               uint32_t round);
+
 }  // namespace gdmr

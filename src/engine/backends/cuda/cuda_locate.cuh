@@ -101,6 +101,21 @@ struct Cavity {
       }
     }
   }
+
+  // The graded order's spacing (GDMR_GRADED_RINGS): `rings` rings of neighbours appended breadth-first, up to
+  // GDMR_MAX_FOOTPRINT, as add_rings in cavity.glsl and backends/cpu/locate.cpp.
+  __device__ void add_rings(const DeviceMesh& m, u32 rings) {
+    u32 lo = 0u;
+    for (u32 r = 0u; r < rings; ++r) {
+      const u32 hi = count;
+      for (u32 k = lo; k < hi; ++k)
+        for (u32 i = 0u; i < 3u; ++i) {
+          const u32 tw = m.e_twin(GDMR_EDGE_REF(fp[k], i));
+          if (tw != GDMR_NONE) add(DeviceMesh::e_tri(tw));
+        }
+      lo = hi;
+    }
+  }
 };
 
 // Appends a candidate with the cavity as its footprint; on a full pool it only flags the overflow (the host grows

@@ -77,8 +77,8 @@ __device__ void classify_triangles_item(const DeviceMesh& m, const u32 t) {
   if (s.status != kTriPoor) return;
   if (below_resolution(m.P(m.tv(t, 0u)), m.P(m.tv(t, 1u)), m.P(m.tv(t, 2u)), s.sh)) return;
   const double2 cc = steiner_point(m.P(m.tv(t, 0u)), m.P(m.tv(t, 1u)), m.P(m.tv(t, 2u)), m.pc.off_constant);
-  const double priority =
-      fmax(s.bad_angle ? s.re2 / m.pc.ratio_bound2 : 0.0, s.bad_area ? s.sh.area / s.amax : 0.0);
+  const bool graded = (m.pc.flags & GDMR_PF_GRADED) != 0u;
+  const double priority = triangle_priority(graded, s.bad_angle, s.bad_area, s.re2, m.pc.ratio_bound2, s.sh, s.amax);
   u32 where = GDMR_NONE;
   const u32 kind = locate_from(m, t, cc, where);
   if (kind == kLocLost || kind == kLocOnVertex) return;
@@ -106,6 +106,7 @@ __device__ void classify_triangles_item(const DeviceMesh& m, const u32 t) {
     emit_split(m, cav, cav.encroached);
     return;
   }
+  if (graded) cav.add_rings(m, GDMR_GRADED_RINGS);
   emit_candidate(m, cav, cc, priority, GDMR_CAND_CIRCUMCENTER, loc, where, t, GDMR_NONE);
 }
 
