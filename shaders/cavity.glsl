@@ -1,6 +1,6 @@
 /* The Bowyer-Watson cavity of a point, grown breadth-first from its seed triangles without crossing subsegments,
  * bounded at GDMR_MAX_FOOTPRINT triangles (see layout.h for why truncation is safe). Same visiting order as the
- * host reference (src/engine/backends/cpu/locate.cpp), so footprints agree whenever the cavity fits. */
+ * host reference (src/engine/backends/cpu/locate.cpp), bounded alike, so footprints agree. */
 
 uint g_fp[GDMR_MAX_FOOTPRINT];
 uint g_fp_count;

@@ -2,8 +2,10 @@
 //  * the off-centre: where it is chosen, on the shortest edge's bisector, on the triangle's side, at off |pq| from
 //    the midpoint, and the triangle it makes with that edge meets the angle bound; the circumcentre otherwise;
 //  * the diametral lens: encroachment exactly when the angle at the point is at least 180 - 2 theta;
-//  * on the assets: off-centres meet the bounds with fewer triangles than circumcentres, within a stated factor of
-//    Triangle 1.6's counts (../shared/data/triangle_reference.csv), -q34 ends with the bound on every backend;
+//  * on the assets: off-centres meet the bounds with fewer triangles than circumcentres; in the graded order
+//    (shortest edge first, points spaced) within 10% of Triangle 1.6's counts (../shared/data/triangle_reference.csv)
+//    and below the worst-first order's; -q34 ends with the bound on every backend; every backend's mesh is the
+//    reference's, bit for bit, in both orders;
 //  * the non-convergence stop: a bound no rule reaches (-q36) ends with kNotConverging, bounded in size.
 #include <gtest/gtest.h>
 
@@ -96,48 +98,66 @@ struct Outcome {
   RefineReport report;
   CheckReport check;
   uint64_t triangles = 0;
+  std::vector<Vec2> points;        // the refined mesh, to compare backends bit for bit
+  std::vector<uint32_t> tri_v;
 };
 
 // With check_angle off, the checker checks everything but the angle bound (a run stopped before it).
 Outcome refine_asset(const std::string& backend, const std::string& name, double q, bool off_centres = true,
-                     bool check_angle = true) {
+                     bool check_angle = true, bool graded_order = true) {
   const Pslg p = asset(name);
   InitialTriangulation init = triangulate(p, {});
   RefineOptions opt;
   opt.quality = true;
   opt.min_angle_deg = q;
   opt.off_centres = off_centres;
+  opt.graded_order = graded_order;
   Outcome o;
   o.report = refine_on(backend, init.mesh, opt);
   CheckOptions c = converged_checks(p, init, opt);
   if (!check_angle) c.min_angle_deg = -1;
   o.check = check_mesh(init.mesh, c);
   o.triangles = init.mesh.num_triangles();
+  o.points = init.mesh.points;
+  o.tri_v = init.mesh.tri_v;
   return o;
 }
 
-// Triangle 1.6's counts for the same switches (../shared/data/triangle_reference.csv). gdmr inserts many points
-// per iteration and does not delete free vertices near subsegments it splits, so it is not yet at Triangle's
-// count; the factors below are what it holds now (docs/BENCHMARKS.md has every asset), against 2.1x and 5.1x
-// on Lake Superior with the earlier rules (circumcentres, diametral circles, shells at every shared vertex).
-TEST(PointRules, OffCentresMakeSmallerMeshesCloseToTriangles) {
+// Triangle 1.6's counts for the same switches (../shared/data/triangle_reference.csv). With off-centres and the
+// graded order (shortest edge first, points spaced two triangles apart: docs/CLI.md) gdmr's meshes are within 10%
+// of Triangle's on every row below; with the worst-first order they were up to 4.6 times as large at -q34
+// (docs/BENCHMARKS.md has every asset).
+TEST(PointRules, GradedOffCentresMakeMeshesTheSizeOfTriangles) {
   struct Row {
     const char* name;
     double q;
     uint64_t triangle;  // Triangle 1.6
-    double factor;      // gdmr's count is at most this many times Triangle's
   };
-  for (const Row& r : {Row{"lake_superior", 30, 1630, 1.2}, Row{"lake_superior", 33, 2074, 1.9},
-                       Row{"airfoil", 30, 662, 1.1}, Row{"guitar", 33, 877, 1.25}, Row{"key", 34, 123, 1.1}}) {
+  for (const Row& r : {Row{"lake_superior", 30, 1630}, Row{"lake_superior", 33, 2074}, Row{"lake_superior", 34, 2466},
+                       Row{"airfoil", 30, 662}, Row{"airfoil", 34, 978}, Row{"africa", 34, 2458},
+                       Row{"guitar", 33, 877}, Row{"key", 34, 123}}) {
     SCOPED_TRACE(std::string(r.name) + " -q" + std::to_string(r.q));
-    const Outcome off = refine_asset("cpu", r.name, r.q), cc = refine_asset("cpu", r.name, r.q, false);
+    const Outcome graded = refine_asset("cpu", r.name, r.q);
+    const Outcome worst = refine_asset("cpu", r.name, r.q, true, true, false);
+    EXPECT_TRUE(graded.check.ok) << graded.check.summary();
+    EXPECT_TRUE(worst.check.ok) << worst.check.summary();
+    EXPECT_LE(double(graded.triangles), 1.1 * double(r.triangle));
+    if (r.q >= 33) EXPECT_LT(graded.triangles, worst.triangles);
+    std::printf("[ point rules ] %-14s -q%g: graded %llu, worst first %llu, Triangle 1.6 %llu\n", r.name, r.q,
+                static_cast<unsigned long long>(graded.triangles), static_cast<unsigned long long>(worst.triangles),
+                static_cast<unsigned long long>(r.triangle));
+  }
+}
+
+// Off-centres against the seed paper's circumcentres, both in the worst-first order of the paper.
+TEST(PointRules, OffCentresMakeSmallerMeshesThanCircumcentres) {
+  for (const char* name : {"lake_superior", "airfoil", "guitar"}) {
+    SCOPED_TRACE(name);
+    const Outcome off = refine_asset("cpu", name, 30, true, true, false);
+    const Outcome cc = refine_asset("cpu", name, 30, false, true, false);
     EXPECT_TRUE(off.check.ok) << off.check.summary();
     EXPECT_TRUE(cc.check.ok) << cc.check.summary();
     EXPECT_LT(off.triangles, cc.triangles);
-    EXPECT_LE(double(off.triangles), r.factor * double(r.triangle));
-    std::printf("[ point rules ] %-14s -q%g: off-centres %llu, circumcentres %llu, Triangle 1.6 %llu\n", r.name, r.q,
-                static_cast<unsigned long long>(off.triangles), static_cast<unsigned long long>(cc.triangles),
-                static_cast<unsigned long long>(r.triangle));
   }
 }
 
@@ -156,6 +176,23 @@ TEST_P(PointRulesOnBackends, Q34EndsWithTheBound) {
     EXPECT_TRUE(o.check.ok) << o.check.summary();
     if (GetParam() != "cpu") EXPECT_EQ(o.triangles, refine_asset("cpu", name, 34).triangles);
   }
+}
+
+// Every backend makes the reference's mesh, bit for bit, in both orders: guitar's first iterations have cavities
+// past GDMR_MAX_FOOTPRINT (a fan of long skinny triangles), which every backend bounds alike.
+TEST_P(PointRulesOnBackends, MeshesAreBitIdenticalToTheReferenceInBothOrders) {
+  if (GetParam() == "cpu") GTEST_SKIP() << "the reference itself";
+  for (const char* name : {"guitar", "africa_coarse"})
+    for (double q : {20.7, 33.0})
+      for (bool graded : {true, false}) {
+        SCOPED_TRACE(std::string(name) + " -q" + std::to_string(q) + (graded ? " graded" : " worst first"));
+        const Outcome gpu = refine_asset(GetParam(), name, q, true, true, graded);
+        const Outcome ref = refine_asset("cpu", name, q, true, true, graded);
+        EXPECT_TRUE(gpu.check.ok) << gpu.check.summary();
+        EXPECT_EQ(gpu.report.iterations, ref.report.iterations);
+        EXPECT_TRUE(gpu.points == ref.points) << gpu.points.size() << " vs " << ref.points.size() << " vertices";
+        EXPECT_TRUE(gpu.tri_v == ref.tri_v);
+      }
 }
 
 // -q36 is beyond what these inputs allow (Triangle 1.6 does not finish either): the run stops by itself.

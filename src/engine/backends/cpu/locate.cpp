@@ -59,6 +59,9 @@ void cavity(const Mesh& m, Vec2 p, const uint32_t* seeds, int num_seeds, std::ve
       if (tw == GDMR_NONE) continue;
       const uint32_t u = GDMR_EDGE_TRI(tw);
       if (stamp[u] == round) continue;
+      // Bounded as the GPU passes bound it (layout.h GDMR_MAX_FOOTPRINT), so every backend selects from the same
+      // footprints: a long fan of skinny triangles (guitar's first iteration) has cavities past the bound.
+      if (out.size() - begin >= GDMR_MAX_FOOTPRINT) continue;
       if (incircle(m.points[m.v(u, 0)], m.points[m.v(u, 1)], m.points[m.v(u, 2)], p) > 0) {
         stamp[u] = round;
         out.push_back(u);

@@ -17,7 +17,8 @@ struct Location {
 Location locate_from(const Mesh& m, uint32_t start, Vec2 p);
 
 // The Bowyer-Watson cavity of p: triangles whose circumcircle strictly contains p, grown from `seeds` without
-// crossing subsegments, appended to `out`. Subsegments on the cavity's boundary that p encroaches upon
+// crossing subsegments, appended to `out`, at most GDMR_MAX_FOOTPRINT of them (as on the GPU; layout.h says why
+// that is safe). Subsegments on the cavity's boundary that p encroaches upon
 // (rules_math.h encroaches with `lens`) are appended to `encroached` as edge references. `stamp`/`round` mark
 // visited triangles.
 void cavity(const Mesh& m, Vec2 p, const uint32_t* seeds, int num_seeds, std::vector<uint32_t>& out,

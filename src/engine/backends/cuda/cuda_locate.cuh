@@ -62,7 +62,7 @@ __device__ inline u32 locate_from(const DeviceMesh& m, u32 start, double2 p, u32
 }
 
 // The cavity of one point, bounded at GDMR_MAX_FOOTPRINT triangles (layout.h says why truncation is safe), in the
-// host reference's visiting order, so footprints agree whenever the cavity fits.
+// host reference's visiting order and bound, so footprints agree.
 struct Cavity {
   u32 fp[GDMR_MAX_FOOTPRINT];
   u32 count = 0;
