@@ -356,6 +356,34 @@ TEST_F(CliTest, ConformingDelaunayPassesTheConformingCheck) {
   EXPECT_NE(r.out.find("Delaunay (conforming)"), std::string::npos) << r.out;
 }
 
+// With a pure angle bound the graded order is the default; --worst-first brings back the worst-first order. Both
+// meet the bound (--check); the graded mesh is the smaller one at -q34 (docs/CLI.md, "The order poor triangles are
+// refined in"), and the stats say which order ran.
+TEST_F(CliTest, WorstFirstSwitchesTheOrderOff) {
+  const CliRun graded = gdmr("-pq34 --check --stats " + q(path("g.json")) + " --output " + q(path("g")) + " " +
+                             q(kAssets + "/airfoil.poly"));
+  const CliRun worst = gdmr("-pq34 --worst-first --check --stats " + q(path("w.json")) + " --output " + q(path("w")) +
+                            " " + q(kAssets + "/airfoil.poly"));
+  ASSERT_EQ(graded.status, 0) << graded.err;
+  ASSERT_EQ(worst.status, 0) << worst.err;
+  const Mesh g = read_triangle_mesh(path("g.node"), path("g.ele"));
+  const Mesh w = read_triangle_mesh(path("w.node"), path("w.ele"));
+  EXPECT_GE(quality_stats(g).min_angle_deg, 34.0 - 1e-9);
+  EXPECT_GE(quality_stats(w).min_angle_deg, 34.0 - 1e-9);
+  EXPECT_LT(g.num_triangles(), w.num_triangles());
+  auto slurp = [](const std::string& f) {
+    std::ifstream in(f);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_NE(slurp(path("g.json")).find("\"graded_order\": true"), std::string::npos);
+  EXPECT_NE(slurp(path("w.json")).find("\"graded_order\": false"), std::string::npos);
+  // An area bound keeps the worst-first order.
+  const CliRun area = gdmr("-pq34a0.01 -Q --stats " + q(path("a.json")) + " --output " + q(path("a")) + " " +
+                           q(kAssets + "/airfoil.poly"));
+  ASSERT_EQ(area.status, 0) << area.err;
+  EXPECT_NE(slurp(path("a.json")).find("\"graded_order\": false"), std::string::npos);
+}
+
 TEST_F(CliTest, VerboseHelpAndVersion) {
   CliRun r = gdmr("-pq30V --output " + q(path("k")) + " " + q(kAssets + "/key.poly"));
   ASSERT_EQ(r.status, 0) << r.err;

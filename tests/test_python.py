@@ -151,6 +151,14 @@ class StepAndObserve(unittest.TestCase):
             gdmr.refine(key, switches="q60")
         self.assertEqual(str(e.exception), "-q60: the minimum angle must be at least 0 and below 60 degrees")
 
+    def test_graded_order_keyword(self):
+        airfoil = gdmr.read_poly(os.path.join(ASSETS, "airfoil.poly"))
+        graded = gdmr.refine(airfoil, min_angle=34, backend="cpu", check=True)
+        worst = gdmr.refine(airfoil, min_angle=34, graded_order=False, backend="cpu", check=True)
+        self.assertTrue(graded.check["ok"] and worst.check["ok"])
+        self.assertLess(len(graded.triangles), len(worst.triangles))
+        self.assertGreaterEqual(graded.stats["quality"]["min_angle"], 34 - 1e-9)
+
     def test_regions_set_attributes_and_area_bounds(self):
         v = [[0, 0], [1, 0], [2, 0], [2, 1], [1, 1], [0, 1]]
         s = [[0, 1], [1, 2], [2, 3], [3, 4], [4, 5], [5, 0], [1, 4]]
