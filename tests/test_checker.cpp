@@ -1,4 +1,4 @@
-// The mesh checker and the adjacency builder, on meshes built by hand: a structured grid whose boundary is the four
+// The mesh checker on meshes built by hand: a structured grid whose boundary is the four
 // segments of a square, a wedge with a small input angle, and the Delaunay triangulation of random points. Each
 // planted defect must be reported with a message that names it.
 #include <gtest/gtest.h>
@@ -14,179 +14,12 @@
 
 #include "check/checker.h"
 #include "core/adjacency.h"
+#include "checker_fixtures.h"
 
 namespace gdmr {
 namespace {
 
-// n x n unit squares over [0, n]^2, each cut by the diagonal (i, j) -> (i+1, j+1). The four corners are the input
-// vertices 0..3 and the four sides are segments 0 (bottom), 1 (right), 2 (top), 3 (left); the other boundary
-// vertices are Steiner points on them. All diagonals are cocircular edges, so the mesh is Delaunay only by the
-// exact "not strictly inside" rule.
-struct Grid {
-  int n;
-  Mesh mesh;
-  Pslg pslg;
-  std::vector<uint32_t> ids;  // (j * (n + 1) + i) -> vertex id
-  uint32_t id(int i, int j) const { return ids[j * (n + 1) + i]; }
-  // Triangle ids of square (i, j): lower-right half, upper-left half.
-  uint32_t lower(int i, int j) const { return 2 * (j * n + i); }
-  uint32_t upper(int i, int j) const { return 2 * (j * n + i) + 1; }
-};
-
-Grid make_grid(int n) {
-  Grid g;
-  g.n = n;
-  Mesh& m = g.mesh;
-  g.ids.assign((n + 1) * (n + 1), GDMR_NONE);
-  const int corners[4][2] = {{0, 0}, {n, 0}, {n, n}, {0, n}};
-  for (auto& c : corners) {
-    g.ids[c[1] * (n + 1) + c[0]] = m.num_vertices();
-    m.points.push_back({double(c[0]), double(c[1])});
-    m.vert_kind.push_back(GDMR_VERT_INPUT);
-  }
-  m.num_input_vertices = 4;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) {
-      if (g.ids[j * (n + 1) + i] != GDMR_NONE) continue;
-      g.ids[j * (n + 1) + i] = m.num_vertices();
-      m.points.push_back({double(i), double(j)});
-      uint32_t kind = GDMR_VERT_FREE;
-      if (j == 0) kind = 0;
-      else if (i == n) kind = 1;
-      else if (j == n) kind = 2;
-      else if (i == 0) kind = 3;
-      m.vert_kind.push_back(kind);
-    }
-  m.segments = {{0, 1, 1}, {1, 2, 1}, {2, 3, 1}, {3, 0, 1}};
-  m.reserve_triangles(2 * size_t(n) * n);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      m.add_triangle(g.id(i, j), g.id(i + 1, j), g.id(i + 1, j + 1), GDMR_NONE);
-      m.add_triangle(g.id(i, j), g.id(i + 1, j + 1), g.id(i, j + 1), GDMR_NONE);
-    }
-  link_neighbours(m);
-  for (uint32_t e = 0; e < m.tri_n.size(); ++e) {
-    if (m.tri_n[e] != GDMR_NONE) continue;
-    const uint32_t ref = GDMR_EDGE_REF(e / 3, e % 3);
-    const Vec2 a = m.points[m.org(ref)], b = m.points[m.dst(ref)];
-    if (a.y == 0 && b.y == 0) m.tri_seg[e] = 0;
-    else if (a.x == n && b.x == n) m.tri_seg[e] = 1;
-    else if (a.y == n && b.y == n) m.tri_seg[e] = 2;
-    else if (a.x == 0 && b.x == 0) m.tri_seg[e] = 3;
-  }
-  g.pslg.points = {{0, 0}, {double(n), 0}, {double(n), double(n)}, {0, double(n)}};
-  g.pslg.point_markers = {1, 1, 1, 1};
-  g.pslg.segments = m.segments;
-  g.pslg.has_segments_section = true;
-  return g;
-}
-
-// The edge reference of triangle t's edge running a -> b.
-uint32_t find_edge(const Mesh& m, uint32_t t, uint32_t a, uint32_t b) {
-  for (uint32_t i = 0; i < 3; ++i)
-    if (m.org(GDMR_EDGE_REF(t, i)) == a && m.dst(GDMR_EDGE_REF(t, i)) == b) return GDMR_EDGE_REF(t, i);
-  ADD_FAILURE() << "triangle " << t << " has no edge " << a << " -> " << b;
-  return 0;
-}
-
-CheckOptions full_options(const Grid& g) {
-  CheckOptions o;
-  o.pslg = &g.pslg;
-  o.min_angle_deg = 44.9;
-  o.max_area = 0.5;
-  o.expected_area = double(g.n) * g.n;
-  return o;
-}
-
-// True when some reported error contains every one of the given fragments.
-bool has_error(const CheckReport& r, std::initializer_list<std::string> parts) {
-  for (const std::string& e : r.errors) {
-    bool all = true;
-    for (const std::string& p : parts) all = all && e.find(p) != std::string::npos;
-    if (all) return true;
-  }
-  return false;
-}
-
-std::string tri_prefix(const Mesh& m, uint32_t t) {
-  return "triangle " + std::to_string(t) + " (" + std::to_string(m.v(t, 0)) + ", " + std::to_string(m.v(t, 1)) +
-         ", " + std::to_string(m.v(t, 2)) + ")";
-}
-
-// ---------------------------------------------------------------------------------------------------------------
-// link_neighbours
-
-TEST(Adjacency, GridLinksAreSymmetricWith4nBoundaryEdges) {
-  const int n = 6;
-  Grid g = make_grid(n);
-  const Mesh& m = g.mesh;
-  uint32_t boundary = 0;
-  for (uint32_t e = 0; e < m.tri_n.size(); ++e) {
-    const uint32_t ref = GDMR_EDGE_REF(e / 3, e % 3);
-    const uint32_t tw = m.tri_n[e];
-    if (tw == GDMR_NONE) {
-      ++boundary;
-      continue;
-    }
-    EXPECT_EQ(m.twin(tw), ref) << "edge " << e;
-    EXPECT_EQ(m.org(tw), m.dst(ref));
-    EXPECT_EQ(m.dst(tw), m.org(ref));
-  }
-  EXPECT_EQ(boundary, 4u * n);
-  // The diagonal of square (0, 0) links its two halves.
-  const uint32_t d = find_edge(m, g.lower(0, 0), g.id(1, 1), g.id(0, 0));
-  EXPECT_EQ(GDMR_EDGE_TRI(m.twin(d)), g.upper(0, 0));
-}
-
-Mesh bare_mesh(int num_points) {
-  Mesh m;
-  for (int k = 0; k < num_points; ++k) {
-    m.points.push_back({double(k), double(k * k % 7)});
-    m.vert_kind.push_back(GDMR_VERT_INPUT);
-  }
-  return m;
-}
-
-TEST(Adjacency, EdgeSharedByThreeTrianglesThrows) {
-  Mesh m = bare_mesh(5);
-  m.add_triangle(0, 1, 2, GDMR_NONE);
-  m.add_triangle(1, 0, 3, GDMR_NONE);
-  m.add_triangle(1, 0, 4, GDMR_NONE);
-  EXPECT_THROW(link_neighbours(m), std::runtime_error);
-}
-
-TEST(Adjacency, InconsistentOrientationThrows) {
-  Mesh m = bare_mesh(4);
-  m.add_triangle(0, 1, 2, GDMR_NONE);
-  m.add_triangle(0, 1, 3, GDMR_NONE);  // also runs 0 -> 1
-  try {
-    link_neighbours(m);
-    FAIL() << "no exception";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("triangle 1"), std::string::npos) << e.what();
-  }
-}
-
-TEST(Adjacency, BadVertexIdsThrow) {
-  Mesh m = bare_mesh(3);
-  m.add_triangle(0, 1, 3, GDMR_NONE);
-  EXPECT_THROW(link_neighbours(m), std::runtime_error);
-  Mesh r = bare_mesh(3);
-  r.add_triangle(0, 1, 1, GDMR_NONE);
-  EXPECT_THROW(link_neighbours(r), std::runtime_error);
-}
-
-TEST(Adjacency, EmptyMeshAndSingleTriangle) {
-  Mesh m;
-  EXPECT_NO_THROW(link_neighbours(m));
-  Mesh one = bare_mesh(3);
-  one.add_triangle(0, 1, 2, GDMR_NONE);
-  link_neighbours(one);
-  for (uint32_t x : one.tri_n) EXPECT_EQ(x, GDMR_NONE);
-}
-
-// ---------------------------------------------------------------------------------------------------------------
-// check_mesh: valid meshes
+using namespace checker_fixtures;
 
 TEST(Checker, AcceptsGrid) {
   Grid g = make_grid(5);
@@ -545,6 +378,7 @@ TEST(Checker, LargeGridIsFast) {
   std::printf("500x500 grid (%u triangles): build+link %.3f s, check %.3f s\n", g.mesh.num_triangles(), build,
               check);
 }
+
 
 }  // namespace
 }  // namespace gdmr
