@@ -30,15 +30,6 @@ constexpr uint32_t kStatWords = kStatHist + kAngleBins;
 constexpr uint32_t kGroup = 256;            // local_size_x of digest.comp
 constexpr uint32_t kMaxGroupsPerDispatch = 65535;  // the smallest maxComputeWorkGroupCount[0] Vulkan allows
 
-// Every earlier write on the queue (the engine's passes, uploads) -> this submission's reads and writes.
-void full_barrier(VkCommandBuffer cmd) {
-  VkMemoryBarrier b{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-  b.srcAccessMask = VK_ACCESS_MEMORY_WRITE_BIT;
-  b.dstAccessMask = VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT;
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 1, &b, 0,
-                       nullptr, 0, nullptr);
-}
-
 using Clock = std::chrono::steady_clock;
 
 }  // namespace

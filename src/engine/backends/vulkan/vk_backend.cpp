@@ -10,6 +10,8 @@
 #include "backends/vulkan/vk_buffer.h"
 #include "backends/vulkan/vk_check.h"
 #include "backends/vulkan/vk_context.h"
+#include "backends/vulkan/vk_pass_log.h"
+#include "backends/vulkan/vk_staging_slots.h"
 #include "gdmr_shaders.h"
 #include "refine/gpu_host.h"
 #include "refine/mis.h"
@@ -29,80 +31,6 @@ struct PassParams {
 static_assert(sizeof(PassParams) == 80, "PassParams must match shaders/mesh.glsl");
 
 using Counters = GpuCounters;
-
-// Everything earlier on the queue is finished and visible before what follows, and what follows is visible to
-// everything later (the growth and transfer submits are few: a full barrier costs nothing).
-void full_barrier(VkCommandBuffer cmd) {
-  VkMemoryBarrier mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-  mb.srcAccessMask = VK_ACCESS_MEMORY_WRITE_BIT;
-  mb.dstAccessMask = VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT;
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 1, &mb, 0,
-                       nullptr, 0, nullptr);
-}
-
-// Host-visible slots for the chunked, overlapped mesh transfers (refine/gpu_host.h gpu_download_arrays /
-// gpu_upload_arrays), each with its own command buffer and fence: the GPU copies one chunk while host threads copy
-// the one before into place. Kept for the backend's life, reallocated only when a larger mesh wants larger slots.
-class VkStagingSlots {
- public:
-  static constexpr uint32_t kSlots = 3;
-  explicit VkStagingSlots(VkContext& ctx) : ctx_(ctx) {}
-
-  // Slots for transfers of `total` bytes (gpu_staging_slot_bytes).
-  void prepare(uint64_t total) {
-    const uint64_t want = gpu_staging_slot_bytes(total);
-    chunk_ = want;  // slots larger than that (from a larger mesh before) serve as they are
-    if (want <= bytes_) return;
-    slot_.clear();
-    bytes_ = 0;
-    for (uint32_t k = 0; k < kSlots; ++k)
-      slot_.push_back({std::make_unique<StagingBuffer>(ctx_, want), std::make_unique<CommandBuffer>(ctx_), false});
-    bytes_ = want;
-  }
-  void bind(const VkBufferBox* buffers) { buf_ = buffers; }
-
-  uint32_t slots() const { return kSlots; }
-  uint64_t slot_bytes() const { return chunk_; }
-  void* host(uint32_t s) const { return slot_[s].st->mapped(); }
-  void start_download(uint32_t s, uint32_t b, uint64_t offset, uint64_t bytes) {
-    Slot& sl = slot_[s];
-    VkCommandBuffer cmd = sl.cb->begin();
-    full_barrier(cmd);
-    const VkBufferCopy region{offset, 0, bytes};
-    vkCmdCopyBuffer(cmd, buf_[b].handle(), sl.st->handle(), 1, &region);
-    transfer_to_host_barrier(cmd);
-    sl.cb->submit();
-    sl.download = true;
-  }
-  void start_upload(uint32_t s, uint32_t b, uint64_t offset, uint64_t bytes) {
-    Slot& sl = slot_[s];
-    sl.st->flush();
-    VkCommandBuffer cmd = sl.cb->begin();
-    full_barrier(cmd);
-    const VkBufferCopy region{0, offset, bytes};
-    vkCmdCopyBuffer(cmd, sl.st->handle(), buf_[b].handle(), 1, &region);
-    full_barrier(cmd);
-    sl.cb->submit();
-    sl.download = false;
-  }
-  void wait(uint32_t s) {
-    Slot& sl = slot_[s];
-    sl.cb->wait();
-    if (sl.download) sl.st->invalidate();
-  }
-
- private:
-  struct Slot {
-    std::unique_ptr<StagingBuffer> st;
-    std::unique_ptr<CommandBuffer> cb;
-    bool download;
-  };
-  VkContext& ctx_;
-  std::vector<Slot> slot_;
-  uint64_t bytes_ = 0;  // each slot's size
-  uint64_t chunk_ = 0;  // the chunk size of the current transfer (<= bytes_)
-  const VkBufferBox* buf_ = nullptr;
-};
 
 // A grown buffer whose new block (target) still waits for its copy from the old block (keep bytes) and zero fill.
 struct PendingGrowth {
@@ -143,7 +71,7 @@ class VulkanBackend final : public VulkanBackendApi {
                         {"scan_emit", scan_emit_.get()}, {"insert", insert_.get()},
                         {"insert_link", insert_link_.get()}, {"flip_mark", flip_mark_.get()},
                         {"flip_apply", flip_apply_.get()}, {"flip_link", flip_link_.get()}};
-    if (opt.profile) profiler_ = std::make_unique<Profiler>(*ctx_, 4096);
+    if (opt.profile) log_.enable_profiling(*ctx_);
     // Candidates and footprints come back every iteration (hundreds of MiB at tens of millions of triangles):
     // a larger staging buffer on a real GPU means fewer chunked submits per download.
     if (!ctx_->is_cpu()) ctx_->set_staging_bytes(VkDeviceSize(256) << 20);
@@ -230,7 +158,7 @@ class VulkanBackend final : public VulkanBackendApi {
     step("fetch", [&] {
       const auto t0 = std::chrono::steady_clock::now();
       fetch_impl(out);
-      host_time("host: fetch (host arrays + download)", t0);
+      log_.host_time("host: fetch (host arrays + download)", t0);
     });
   }
   bool run_resident(uint32_t iterations, uint64_t room, double stop, ResidentBatch& out) override {
@@ -266,7 +194,7 @@ class VulkanBackend final : public VulkanBackendApi {
         transfer_to_host_barrier(cmd);
       });
       claims_dirty_ = false;
-      host_time("host: resident record + submit + wait", t0);
+      log_.host_time("host: resident record + submit + wait", t0);
       st.invalidate();
       std::memcpy(loop, st.mapped(), loop_bytes);
     });
@@ -353,12 +281,7 @@ class VulkanBackend final : public VulkanBackendApi {
   void mark_claims_dirty() { claims_dirty_ = true; }
   uint64_t max_dispatch_items() const { return uint64_t(ctx_->limits().maxComputeWorkGroupCount[0]) * 128; }
 
-  std::vector<PassProfile> profile() const override {
-    std::vector<PassProfile> out;
-    for (auto& [name, p] : profile_) out.push_back(p);
-    std::sort(out.begin(), out.end(), [](const PassProfile& a, const PassProfile& b) { return a.ms > b.ms; });
-    return out;
-  }
+  std::vector<PassProfile> profile() const override { return log_.profile(); }
 
   VkBuffer buffer(uint32_t which) const override { return buf_[which].handle(); }
   VkDeviceAddress buffer_address(uint32_t which) const override { return buf_[which].device_address(); }
@@ -427,7 +350,7 @@ class VulkanBackend final : public VulkanBackendApi {
     uint64_t held = device_bytes();
     for (const PendingGrowth& g : growth_pending_) held += g.old.size();
     peak_bytes_ = std::max(peak_bytes_, held);
-    host_time("host: buffer growth", t0);
+    log_.host_time("host: buffer growth", t0);
     table_dirty_ = true;
   }
   // The pending fill (and copy) of buffer b now goes to its new block; a new entry for a scratch buffer.
@@ -451,7 +374,7 @@ class VulkanBackend final : public VulkanBackendApi {
       full_barrier(cmd);
     });
     growth_pending_.clear();
-    host_time("host: buffer growth", t0);
+    log_.host_time("host: buffer growth", t0);
   }
   void reserve(uint32_t vertices, uint32_t triangles) { gpu_reserve(*this, vertices, triangles); }
   void sync_table() {
@@ -469,19 +392,14 @@ class VulkanBackend final : public VulkanBackendApi {
   }
 
   // Runs one Backend pass. A failure in a pass's own submit already names its GPU passes (record() below); any
-  // other one (a download, an upload, a buffer growing) gets the step and the GPU passes submitted last, because a
-  // device lost during those passes may first be reported by the next transfer.
+  // other one gets the step and the passes submitted last (VkPassLog::rethrow_in_step).
   template <class F>
   auto step(const char* name, F&& body) -> decltype(body()) {
     try {
       return body();
     } catch (const VulkanError& e) {
-      const std::string what = e.what();
-      if (what.find("[during pass ") != std::string::npos) throw;
-      const std::string where = " [during step " + std::string(name) +
-                                (passes_in_submit_.empty() ? "" : ", after GPU passes " + passes_in_submit_) + "]";
-      if (dynamic_cast<const DeviceLostError*>(&e)) throw DeviceLostError(what + where, e.result());
-      throw VulkanError(what + where, e.result());
+      if (std::string(e.what()).find("[during pass ") != std::string::npos) throw;
+      log_.rethrow_in_step(e, name);
     } catch (const LimitError&) {
       // A growth stopped half way (budget or device full): the buffers grown before it get their contents now,
       // so the mesh the run ends with is whole for whoever reads the buffers next (fetch, the viewer).
@@ -495,24 +413,16 @@ class VulkanBackend final : public VulkanBackendApi {
   template <class F>
   void record(F&& body) {
     flush_growth();
-    passes_in_submit_.clear();
+    log_.new_submit();
     try {
       ctx_->submit_and_wait([&](VkCommandBuffer cmd) {
-        if (profiler_) profiler_->reset(cmd);
+        log_.reset(cmd);
         body(cmd);
       });
-    } catch (const DeviceLostError& e) {
-      throw DeviceLostError(std::string(e.what()) + " [during pass " + passes_in_submit_ + "]", e.result());
     } catch (const VulkanError& e) {
-      throw VulkanError(std::string(e.what()) + " [during pass " + passes_in_submit_ + "]", e.result());
+      log_.rethrow_in_submit(e);
     }
-    if (!profiler_) return;
-    for (const auto& e : profiler_->results()) {
-      PassProfile& p = profile_[e.name];
-      p.name = e.name;
-      p.ms += e.ms;
-      p.dispatches += e.count;
-    }
+    log_.collect();
   }
   void clear_counters(VkCommandBuffer cmd) {
     vkCmdFillBuffer(cmd, buf_[GDMR_BUF_COUNTERS].handle(), 0, 4 * GDMR_NUM_COUNTERS, 0);
@@ -520,12 +430,11 @@ class VulkanBackend final : public VulkanBackendApi {
   }
   void dispatch(VkCommandBuffer cmd, ComputePipeline& pipe, const char* name, const PassParams& p) {
     if (p.n == 0) return;
-    note_pass(name);
-    if (profiler_) profiler_->begin(cmd, name);
+    log_.begin(cmd, name);
     pipe.push(cmd, p);
     pipe.dispatch(cmd, pipe.groups_for(p.n));
     compute_barrier(cmd);
-    if (profiler_) profiler_->end(cmd, name);
+    log_.end(cmd, name);
   }
   Counters read_counters() {
     Counters c;
@@ -581,39 +490,25 @@ class VulkanBackend final : public VulkanBackendApi {
           compute_barrier(cmd);
           break;
         case ResidentStep::Kind::kScanTiles:
-          note_pass(s.pass);
-          if (profiler_) profiler_->begin(cmd, s.pass);
+          log_.begin(cmd, s.pass);
           scan_tiles_->push(cmd, q);
           scan_tiles_->dispatch(cmd, 1);
           compute_barrier(cmd);
-          if (profiler_) profiler_->end(cmd, s.pass);
+          log_.end(cmd, s.pass);
           break;
         case ResidentStep::Kind::kPass: {
           ComputePipeline* pipe = resident_passes_.at(s.pass);
           q.base = s.slot;
           if (s.round % 2 == 1) q.flags |= GDMR_PF_SWAP_WORK;
-          note_pass(s.pass);
-          if (profiler_) profiler_->begin(cmd, s.pass);
+          log_.begin(cmd, s.pass);
           pipe->push(cmd, q);
           pipe->dispatch_indirect(cmd, buf_[GDMR_BUF_LOOP].handle(), 16 * VkDeviceSize(s.slot));
           compute_barrier(cmd);
-          if (profiler_) profiler_->end(cmd, s.pass);
+          log_.end(cmd, s.pass);
           break;
         }
       }
     }
-  }
-  // With --profile, host-side time of the resident loop and of buffer growth, listed beside the GPU passes.
-  void host_time(const char* name, std::chrono::steady_clock::time_point t0) {
-    if (!profiler_) return;
-    PassProfile& p = profile_[name];
-    p.name = name;
-    p.ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    ++p.dispatches;
-  }
-  void note_pass(const char* name) {
-    if (passes_in_submit_.find(name) != std::string::npos) return;
-    passes_in_submit_ += (passes_in_submit_.empty() ? "" : ", ") + std::string(name);
   }
 
   VulkanBackendOptions opt_;
@@ -624,9 +519,7 @@ class VulkanBackend final : public VulkanBackendApi {
   std::map<std::string, ComputePipeline*> resident_passes_;  // the passes of resident_iteration_steps(), by name
   bool claims_dirty_ = false;  // mis_claim / win_at hold marks the resident loop must clear first
   ResidentGrowth growth_;      // how fast the mesh grew in the resident loop's last batch
-  std::unique_ptr<Profiler> profiler_;
-  std::map<std::string, PassProfile> profile_;
-  std::string passes_in_submit_;  // names of the passes recorded in the current submit, for error messages
+  VkPassLog log_;  // the passes of the current submit (for error messages) and, with --profile, their times
   VkBufferBox buf_[GDMR_NUM_BUFFERS];
   std::vector<PendingGrowth> growth_pending_;
   std::unique_ptr<VkStagingSlots> slots_;  // the mesh transfers' staging slots

@@ -84,16 +84,6 @@ Allocation allocate(VkContext& ctx, VkDeviceSize bytes, VkBufferUsageFlags usage
   return a;
 }
 
-// Everything earlier on the queue (previous submits included) is finished and visible before what follows, and
-// what follows is visible to everything later. The helpers below submit rarely, so a full barrier costs nothing.
-void full_barrier(VkCommandBuffer cmd) {
-  VkMemoryBarrier mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-  mb.srcAccessMask = VK_ACCESS_MEMORY_WRITE_BIT;
-  mb.dstAccessMask = VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT;
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 1, &mb, 0,
-                       nullptr, 0, nullptr);
-}
-
 void require_valid(const VkBufferBox& b, const char* what) {
   if (!b.valid()) throw std::logic_error(std::string(what) + " on an empty VkBufferBox");
 }

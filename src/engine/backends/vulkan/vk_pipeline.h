@@ -67,6 +67,9 @@ void transfer_to_compute_barrier(VkCommandBuffer cmd);
 void compute_to_transfer_barrier(VkCommandBuffer cmd);
 // Copies -> host reads of a mapped buffer after the submit's fence.
 void transfer_to_host_barrier(VkCommandBuffer cmd);
+// Everything earlier on the queue (previous submits included) is finished and visible before what follows, and
+// what follows is visible to everything later: for the rare growth and transfer submits, where it costs nothing.
+void full_barrier(VkCommandBuffer cmd);
 
 // Named GPU timestamps around passes. Usage per recording:
 //   prof.reset(cmd); prof.begin(cmd, "classify"); ...dispatch...; prof.end(cmd, "classify"); ... submit, wait;
