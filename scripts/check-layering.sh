@@ -36,9 +36,9 @@ rule $e/backends/cpu "core/ refine/ backends/cpu/"
 rule $e/backends/vulkan "core/ refine/ backends/vulkan/"
 rule $e/backends/cuda "core/ refine/ backends/cuda/"
 rule $e/api "core/ io/ triangulate/ refine/ check/ backends/ api/"
-# The CLI parses arguments, prints progress and picks writers; the pipeline itself is the API's. Exempt until
-# issue 15 item 1 moves run_job's pipeline onto gdmr::Mesher: the files that still build it themselves.
-rule src/cli "api/ core/ io/ check/" "src/cli/run_job.cpp src/cli/progress.h src/cli/existing_mesh_input.h"
+# The CLI parses arguments, prints progress and the summary and picks writers; the pipeline itself is the API's
+# (api/pipeline.h, the stages gdmr::Mesher runs), so nothing here includes refine/ or triangulate/.
+rule src/cli "api/ core/ io/ check/"
 # The viewer uses the engine and the API (its switches: api/cli_options.h), never the CLI program's sources.
 rule src/viewer "api/ core/ io/ triangulate/ refine/ check/ backends/vulkan/"
 # The Python module uses the API, and io/ for Triangle's output conventions its triangulate() reproduces

@@ -1,6 +1,5 @@
 #include "existing_mesh_input.h"
 
-#include <utility>
 
 namespace gdmr {
 
@@ -38,17 +37,10 @@ std::string describe_existing_input(const ExistingMeshFiles& f, const ExistingMe
   return text;
 }
 
-std::string describe_reconstruction(const InitialTriangulation& init, const ExistingMesh& em) {
-  return plural(init.mesh.num_triangles(), "triangle", "triangles") + ", " +
+std::string describe_reconstruction(uint64_t triangles, const ExistingMesh& em) {
+  return plural(triangles, "triangle", "triangles") + ", " +
          (em.flips == 0 ? std::string("constrained Delaunay as read")
                         : "made constrained Delaunay by " + plural(em.flips, "edge flip", "edge flips"));
-}
-
-InitialTriangulation take_initial_mesh(ExistingMesh& em) {
-  InitialTriangulation init;
-  init.mesh = std::move(em.mesh);
-  init.domain_area = em.domain_area;
-  return init;
 }
 
 }  // namespace gdmr

@@ -1,12 +1,11 @@
-// -r (refine an existing mesh): the CLI side of triangulate/existing_mesh.h: which files a run reads, and the
-// summary lines that describe them. run_job starts from the ExistingMesh instead of reading and triangulating a
-// PSLG; everything after (refinement, output, check) is the same pipeline.
+// -r (refine an existing mesh): the CLI side of it: which files a run reads (Triangle's names), and the summary
+// lines that describe them. The pipeline (api/pipeline.h, MeshSource::from_existing_mesh) reads the mesh instead
+// of reading and triangulating a PSLG; everything after (refinement, output, check) is the same.
 #pragma once
 #include <string>
 
 #include "api/cli_options.h"
-#include "triangulate/existing_mesh.h"
-#include "triangulate/initial_triangulation.h"
+#include "api/pipeline.h"
 
 namespace gdmr {
 
@@ -17,11 +16,8 @@ ExistingMeshFiles existing_mesh_files(const CliOptions& o);
 // has been moved to.
 std::string describe_existing_input(const ExistingMeshFiles& files, const ExistingMesh& em, const Pslg& pslg);
 
-// The "reconstruct" summary line (after take_initial_mesh): the triangles and the Lawson flips that made them
-// constrained Delaunay.
-std::string describe_reconstruction(const InitialTriangulation& init, const ExistingMesh& em);
-
-// Moves the mesh and its area into the InitialTriangulation the pipeline refines; the rest stays in `em`.
-InitialTriangulation take_initial_mesh(ExistingMesh& em);
+// The "reconstruct" summary line (after Pipeline::triangulate, which takes the mesh over): its triangles and the
+// Lawson flips that made them constrained Delaunay.
+std::string describe_reconstruction(uint64_t triangles, const ExistingMesh& em);
 
 }  // namespace gdmr

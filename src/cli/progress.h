@@ -5,7 +5,7 @@
 #include <ostream>
 #include <string>
 
-#include "refine/driver.h"
+#include "api/pipeline.h"  // IterationStats
 
 namespace gdmr {
 

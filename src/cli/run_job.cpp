@@ -7,25 +7,20 @@
 #include <string>
 #include <vector>
 
+#include "api/mesh_arrays.h"
+#include "api/pipeline.h"
 #include "check/checker.h"
 #include "check/quality_stats.h"
 #include "api/backend_select.h"
 #include "interrupt.h"
 #include "progress.h"
-#include "core/error.h"
 #include "existing_mesh_input.h"
 #include "io/msh_writer.h"
-#include "io/poly_reader.h"
-#include "io/pslg_validate.h"
-#include "io/sizing_reader.h"
 #include "io/stats_json.h"
 #include "io/svg_writer.h"
 #include "io/triangle_writer.h"
 #include "io/vertex_attributes.h"
 #include "io/vtu_writer.h"
-#include "refine/driver.h"
-#include "refine/sizing_field.h"
-#include "triangulate/initial_triangulation.h"
 
 namespace gdmr {
 
@@ -55,57 +50,6 @@ void say(std::ostream& out, bool on, const std::string& label, const std::string
 void warn_all(std::ostream& err, bool on, const std::vector<std::string>& warnings) {
   if (!on) return;
   for (const std::string& w : warnings) err << "gdmr: warning: " << w << '\n';
-}
-
-// Subsegments in the mesh: edges carrying a segment id, each counted once (the boundary side, or the lower
-// triangle of an interior pair).
-uint64_t count_subsegments(const Mesh& m) {
-  uint64_t n = 0;
-  for (uint32_t t = 0; t < m.num_triangles(); ++t)
-    for (uint32_t i = 0; i < 3; ++i) {
-      const uint32_t e = GDMR_EDGE_REF(t, i);
-      if (m.seg(e) == GDMR_NONE) continue;
-      const uint32_t tw = m.twin(e);
-      if (tw == GDMR_NONE || GDMR_EDGE_TRI(tw) > t) ++n;
-    }
-  return n;
-}
-
-// The sizing field the --size-* options describe, over the initial mesh's extent (null when none is asked for).
-std::shared_ptr<const SizingGrid> sizing_field(const CliOptions& o, const Mesh& domain) {
-  if (!o.sizing()) return nullptr;
-  SizingSpec spec;
-  if (!o.size_points.empty()) spec.points = read_size_points(o.size_points);
-  Mesh background;
-  if (!o.size_mesh.empty()) {
-    read_size_mesh(o.size_mesh, background, spec.background_h);
-    spec.background = &background;
-  }
-  spec.boundary_size = o.size_boundary;
-  spec.max_size = o.size_max;
-  spec.gradation = o.gradation;
-  spec.resolution = static_cast<int>(o.size_grid);
-  return std::make_shared<const SizingGrid>(SizingGrid::build(spec, domain));
-}
-
-RefineOptions refine_options(const CliOptions& o) {
-  RefineOptions r;
-  r.quality = o.quality || o.mean_quality > 0;  // --mean-quality measures the angle criterion's progress
-  r.min_angle_deg = o.min_angle_deg;
-  r.max_area = o.max_area;
-  r.regional_areas = o.regional_areas;
-  r.concentric_shells = o.concentric_shells;
-  r.off_centres = o.off_centres;
-  r.graded_order = o.graded_order;
-  r.diametral_lenses = o.diametral_lenses && !o.conforming;  // -D: every diametral circle empty
-  r.device_mis = o.device_mis;
-  r.resident = o.resident;
-  r.resident_batch = o.resident_batch;
-  r.no_boundary_steiner = o.no_boundary_steiner;
-  r.max_steiner = o.max_steiner;
-  r.max_iterations = o.max_iterations;
-  r.mean_quality_stop = o.mean_quality;
-  return r;
 }
 
 // What the refinement line says, and whether the requested bounds can be expected to hold.
@@ -152,34 +96,25 @@ int run_job(const CliOptions& o, std::ostream& out, std::ostream& err) {
   const bool talk = !o.quiet;
   warn_all(err, talk, o.notes);
 
-  // The backend first: a wrong --backend should fail before the input is read.
-  std::string why_not;
-  BackendRequest req;
-  req.name = o.backend;
-  req.device = o.device;
-  req.profile = o.profile;
-  req.memory_budget = static_cast<uint64_t>(o.gpu_memory_mib) << 20;
-  std::unique_ptr<Backend> backend = make_backend(req, why_not);
-  if (!backend) throw UsageError(why_not);
+  // The pipeline is the API's (api/pipeline.h, the stages gdmr::Mesher runs); this drives it stage by stage so
+  // each stage's warnings and summary line come out before the next one starts, or fails. The backend is created
+  // first: a wrong --backend fails before the input is read.
+  std::unique_ptr<Pipeline> pipeline;
+  try {
+    pipeline = std::make_unique<Pipeline>(mesh_options_from(o));
+  } catch (const OptionError& e) {
+    throw UsageError(e.what());  // an unavailable backend is a usage error (exit 2)
+  }
+  Pipeline& p = *pipeline;
 
   // --- read and validate -------------------------------------------------------------------------------------
-  auto t = Clock::now();
-  // -r: the existing mesh, made ready for refinement (existing_mesh_input.h); its parts move into pslg and init.
-  ExistingMesh existing;
-  if (o.refine_mesh) existing = read_existing_mesh(existing_mesh_files(o));
-  Pslg pslg = o.refine_mesh ? std::move(existing.pslg) : o.input_is_node ? read_node(o.input) : read_pslg(o.input);
-  std::vector<std::string> warnings = std::move(existing.warnings);
-  if (o.ignore_holes && !o.refine_mesh) {  // -O (with -r holes are not carved again anyway)
-    pslg.holes.clear();
-    pslg.hole_lines.clear();
-  }
-  ValidateOptions vopt;
-  vopt.split_crossings = !o.strict_segments;  // Triangle splits crossing segments at the crossing
-  if (!o.refine_mesh) validate_pslg(pslg, warnings, vopt);
-  const double s_read = since(t);
-  warn_all(err, talk, warnings);
+  // -r: the existing mesh, made ready for refinement (triangulate/existing_mesh.h), else the .poly or .node.
+  p.read(o.refine_mesh ? MeshSource::from_existing_mesh(existing_mesh_files(o))
+                       : MeshSource::from_file(o.input, o.input_is_node));
+  const Pslg& pslg = p.input();
+  warn_all(err, talk, p.input_warnings());
   if (o.refine_mesh) {
-    say(out, talk, "input", describe_existing_input(existing_mesh_files(o), existing, pslg));
+    say(out, talk, "input", describe_existing_input(existing_mesh_files(o), p.existing(), pslg));
   } else {
     std::string text = o.input + ": " + plural(pslg.points.size(), "vertex", "vertices");
     if (!o.input_is_node)
@@ -189,51 +124,39 @@ int run_job(const CliOptions& o, std::ostream& out, std::ostream& err) {
   }
 
   // --- initial triangulation ---------------------------------------------------------------------------------
-  t = Clock::now();
-  TriangulateOptions topt;
-  topt.conforming = o.conforming;
-  topt.convex_hull = o.convex_hull;
-  topt.drop_stray_segments = !o.strict_segments;  // as Triangle: segments outside the domain are dropped
-  InitialTriangulation init = o.refine_mesh ? take_initial_mesh(existing) : triangulate(pslg, topt);
-  drop_segments(pslg, init.dropped_segments);  // the checker and the writers compare the two
-  const double s_tri = since(t);
-  warn_all(err, talk, init.warnings);
-  Mesh& mesh = init.mesh;
+  p.triangulate();
+  warn_all(err, talk, p.triangulation_warnings());
   const char* kind = o.conforming          ? "conforming Delaunay"
                      : pslg.segments.empty() ? "Delaunay, convex hull of the vertices"
                                              : "constrained Delaunay";
   if (o.refine_mesh)
-    say(out, talk, "reconstruct", describe_reconstruction(init, existing));
+    say(out, talk, "reconstruct", describe_reconstruction(p.mesh().num_triangles(), p.existing()));
   else
     say(out, talk, "triangulate",
-        plural(mesh.num_triangles(), "triangle", "triangles") + " (" + kind + "), " + format_seconds(s_tri));
+        plural(p.mesh().num_triangles(), "triangle", "triangles") + " (" + kind + "), " +
+            format_seconds(p.seconds_triangulate()));
 
   // --- refinement ----------------------------------------------------------------------------------------------
-  RefineOptions ropt = refine_options(o);
-  ropt.sizing = sizing_field(o, mesh);
-  if (ropt.sizing)
+  p.build_sizing();
+  const RefineOptions& ropt = p.refine_options();
+  if (const auto sz = p.sizing())
     say(out, talk, "sizing",
-        "edge lengths " + fmt("%.4g", ropt.sizing->min_h()) + " .. " + fmt("%.4g", ropt.sizing->max_h()) +
-            ", gradation " + fmt("%g", o.gradation) + ", " + std::to_string(ropt.sizing->nx()) + " x " +
-            std::to_string(ropt.sizing->ny()) + " grid");
-  RefineReport report;
-  report.stop_message = "no refinement requested";
+        "edge lengths " + fmt("%.4g", sz->min_h) + " .. " + fmt("%.4g", sz->max_h) + ", gradation " +
+            fmt("%g", o.gradation) + ", " + std::to_string(sz->nx) + " x " + std::to_string(sz->ny) + " grid");
+  RefineReport report = p.report();  // "no refinement requested" unless it runs
   bool bounds_hold = true;
   bool stopped_early = false;
   double s_refine = 0;
-  // Vertex attributes are interpolated at free Steiner points in the initial mesh (io/vertex_attributes.h).
-  Mesh initial_mesh;
-  if (pslg.num_point_attrs > 0 && o.refines()) initial_mesh = mesh;
   if (o.refines()) {
-    t = Clock::now();
     Progress progress(err, talk, o.verbose >= 2);
-    Refiner refiner(*backend, mesh, ropt);
+    p.start_refinement();
     // Ctrl-C stops at the end of the iteration (interrupt.h).
-    report = refiner.run([&](const IterationStats& it) { return progress(it) && !interrupted(); });
-    s_refine = since(t);
+    report = p.run([&](const IterationStats& it) { return progress(it) && !interrupted(); });
+    s_refine = p.seconds_refine();
     stop_if_interrupted();
     say(out, talk, "refine",
-        backend->name() + " backend, " + describe_stop(report, ropt, bounds_hold) + ", " + format_seconds(s_refine));
+        p.backend().name() + " backend, " + describe_stop(report, ropt, bounds_hold) + ", " +
+            format_seconds(s_refine));
     stopped_early = stopped_before_bounds(report, ropt);
     if (stopped_early && o.partial)
       say(out, talk, "note", "the mesh so far is written (--partial), marked as not meeting the requested bounds");
@@ -255,9 +178,11 @@ int run_job(const CliOptions& o, std::ostream& out, std::ostream& err) {
                    : " still break the bounds: the points that would fix them cannot be placed in doubles (input "
                      "features only a few units in the last place of their coordinates apart)"));
   }
+  const Mesh& mesh = p.mesh();  // the refined mesh (after run(), the pipeline's own, not a snapshot)
+  const double s_read = p.seconds_read(), s_tri = p.seconds_triangulate();
 
   // --- output --------------------------------------------------------------------------------------------------
-  t = Clock::now();
+  const auto t = Clock::now();
   TriangleOutputOptions wopt;
   wopt.zero_based = o.zero_based;
   wopt.write_node = !o.no_node;
@@ -269,17 +194,16 @@ int run_job(const CliOptions& o, std::ostream& out, std::ostream& err) {
   if (o.refines() && !bounds_hold)
     wopt.comment = "gdmr: this mesh does not meet the requested bounds: " + report.stop_message;
   const bool write_mesh = !stopped_early || o.partial;
-  if (o.refine_mesh) wopt.region_attributes = existing.triangle_attributes;
+  if (o.refine_mesh) wopt.region_attributes = p.existing().triangle_attributes;
   wopt.boundary_markers = !o.no_boundary_markers;
   wopt.jettison = o.jettison;
-  const std::vector<double> attributes =
-      vertex_attributes(mesh, pslg, initial_mesh.num_triangles() ? &initial_mesh : nullptr);
+  const std::vector<double> attributes = vertex_attributes(mesh, pslg, p.initial_mesh());
   wopt.vertex_attributes = &attributes;
   // -o2: the midpoint nodes, shared by .node/.ele, MSH and VTU (io/second_order.h).
   const SecondOrderNodes second_order = o.second_order && write_mesh ? second_order_nodes(mesh) : SecondOrderNodes{};
   const SecondOrderNodes* so = o.second_order ? &second_order : nullptr;
   wopt.second_order = so;  // -r carries the .ele's attributes on
-  show_attribute_regions(mesh, existing.area_regions);  // -r with .area: the files show attributes, not area regions
+  p.show_attribute_regions();  // -r with .area: the files show attributes, not area regions
   std::vector<std::string> files;
   stop_if_interrupted();
   if (write_mesh) files = write_triangle_files(o.output_base, mesh, pslg, wopt);
@@ -308,10 +232,10 @@ int run_job(const CliOptions& o, std::ostream& out, std::ostream& err) {
     write_png(o.png, mesh, SvgOptions{});
     files.push_back(o.png);
   }
-  restore_area_regions(mesh, existing.area_regions);  // --check tests the per-triangle bounds
+  p.restore_area_regions();  // --check tests the per-triangle bounds
   double s_write = since(t);
   if (!o.stats.empty()) {
-    write_stats_json(o.stats, mesh, report, ropt, backend->name(), o.input, s_read, s_tri, s_write);
+    write_stats_json(o.stats, mesh, report, ropt, p.backend().name(), o.input, s_read, s_tri, s_write);
     files.push_back(o.stats);
     s_write = since(t);
   }
@@ -355,28 +279,16 @@ int run_job(const CliOptions& o, std::ostream& out, std::ostream& err) {
       }
       out << '\n' << format_quality_stats(qs);
     }
-    if (o.profile) out << "GPU time per pass (" << backend->name() << "):\n" << backend_profile_text(*backend);
+    if (o.profile) out << "GPU time per pass (" << p.backend().name() << "):\n" << backend_profile_text(p.backend());
   }
 
   // --- check ---------------------------------------------------------------------------------------------------
   const int status = stopped_early && !o.partial ? kExitStoppedEarly : 0;
   if (!o.check) return status;
-  CheckOptions copt;
-  copt.pslg = &pslg;
-  copt.expected_area = init.domain_area;
-  // -Y/-YY may leave encroached subsegments (splitting them is forbidden), and with them bad angles.
-  copt.conforming = o.conforming && o.no_boundary_steiner == 0;
+  // The API's --check options (Pipeline::check_options): the bounds only when they can be expected to hold.
+  const CheckOptions copt = p.check_options();
   const bool check_bounds = o.refines() && bounds_hold && o.no_boundary_steiner == 0;
-  if (check_bounds) {
-    if (ropt.quality) {
-      copt.min_angle_deg = ropt.min_angle_deg;
-      copt.small_angle_deg = ropt.shell_angle_deg;
-    }
-    copt.max_area = ropt.max_area;
-    copt.regional_areas = ropt.regional_areas;
-    copt.sizing = ropt.sizing.get();
-  }
-  const CheckReport cr = check_mesh(mesh, copt);
+  const CheckReport cr = p.check();
   if (!cr.ok) {
     err << "gdmr: check FAILED: " << plural(cr.num_errors, "problem", "problems") << '\n';
     for (const std::string& e : cr.errors) err << "  " << e << '\n';
@@ -386,7 +298,7 @@ int run_job(const CliOptions& o, std::ostream& out, std::ostream& err) {
   std::string verdict = "ok: valid, Delaunay";
   if (copt.conforming) verdict += " (conforming)";
   // A domain of 1e-300 or 1e300 has an area doubles cannot hold (1e-600, 1e600): there is nothing to compare.
-  if (init.domain_area > 0 && std::isfinite(init.domain_area))
+  if (p.domain_area() > 0 && std::isfinite(p.domain_area()))
     verdict += ", conforms to the input, area " + fmt("%.10g", cr.area) + " as expected";
   else
     verdict += ", conforms to the input (its area is beyond double range at this scale: not compared)";

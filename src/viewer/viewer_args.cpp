@@ -3,6 +3,7 @@
 #include <cstdlib>
 
 #include "api/cli_options.h"
+#include "api/mesh_options.h"
 
 namespace gdmr {
 
@@ -78,24 +79,15 @@ ViewerArgs parse_viewer_args(const std::vector<std::string>& args) {
     v.save_base = o.output_base;
   }
 
+  // The same translation of the switches as the CLI's and the library's (api/mesh_options.h). The sizing field
+  // (--size-*) is built over an initial mesh by the pipeline; the viewer's Session does not build one.
+  const MeshOptions mo = mesh_options_from(o);
   RefineOptions& r = v.settings.refine;
-  r.quality = o.quality || o.mean_quality > 0;
-  r.min_angle_deg = o.min_angle_deg;
-  r.max_area = o.max_area;
-  r.regional_areas = o.regional_areas;
-  r.concentric_shells = o.concentric_shells;
-  r.off_centres = o.off_centres;
-  r.graded_order = o.graded_order;
-  r.diametral_lenses = o.diametral_lenses && !o.conforming;
-  r.no_boundary_steiner = o.no_boundary_steiner;
-  r.max_steiner = o.max_steiner;
-  r.max_iterations = o.max_iterations;
-  r.mean_quality_stop = o.mean_quality;
+  r = refine_options(mo);
   // The CLI only triangulates unless asked to refine; the viewer exists to watch refinement, so with no bound
   // given it refines to Ruppert's guaranteed 20.7 degrees.
   if (!o.refines()) r.quality = true;
-  v.settings.triangulate.conforming = o.conforming;
-  v.settings.triangulate.convex_hull = o.convex_hull;
+  v.settings.triangulate = triangulate_options(mo);
   if (o.backend == "cpu")
     v.settings.backend = BackendChoice::kCpu;
   else if (o.backend == "vulkan" || o.backend == "auto")

@@ -67,7 +67,44 @@ RefineOptions refine_options(const MeshOptions& o) {
   r.max_steiner = o.max_steiner;
   r.max_iterations = o.max_iterations;
   r.mean_quality_stop = o.mean_quality;
+  r.device_mis = o.device_mis;
+  r.resident = o.resident;
+  r.resident_batch = o.resident_batch;
   return r;
+}
+
+MeshOptions mesh_options_from(const CliOptions& c) {
+  MeshOptions m;
+  // -q without a number leaves CliOptions::min_angle_deg at Triangle's 20.7; no -q is no angle bound here.
+  m.min_angle_deg = c.quality ? c.min_angle_deg : -1;
+  m.max_area = c.max_area;
+  m.regional_areas = c.regional_areas;
+  m.conforming = c.conforming;
+  m.convex_hull = c.convex_hull;
+  m.strict_segments = c.strict_segments;
+  m.ignore_holes = c.ignore_holes;
+  m.concentric_shells = c.concentric_shells;
+  m.off_centres = c.off_centres;
+  m.diametral_lenses = c.diametral_lenses;
+  m.graded_order = c.graded_order;
+  m.no_steiner_on_segments = c.no_boundary_steiner;
+  m.max_steiner = c.max_steiner;
+  m.max_iterations = c.max_iterations;
+  m.mean_quality = c.mean_quality;
+  m.sizing.points = c.size_points;
+  m.sizing.mesh = c.size_mesh;
+  m.sizing.boundary = c.size_boundary;
+  m.sizing.max = c.size_max;
+  m.sizing.gradation = c.gradation;
+  m.sizing.grid = c.size_grid;
+  m.backend = c.backend;
+  m.device = c.device;
+  m.gpu_memory_budget = static_cast<uint64_t>(c.gpu_memory_mib) << 20;
+  m.profile = c.profile;
+  m.device_mis = c.device_mis;
+  m.resident = c.resident;
+  m.resident_batch = c.resident_batch;
+  return m;
 }
 
 TriangulateOptions triangulate_options(const MeshOptions& o) {

@@ -18,6 +18,20 @@ class OptionError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+struct CliOptions;  // api/cli_options.h
+
+// A sizing field (refine/sizing_field.h): target edge lengths from point sources, a background mesh, the input's
+// segments or a cap, graded so neighbouring sizes differ by at most `gradation`. Any source turns refinement on.
+struct SizingOptions {
+  std::string points;      // a .node whose first vertex attribute is the size there (--size-points)
+  std::string mesh;        // BASE: BASE.node (first attribute = size) + BASE.ele, a background mesh (--size-mesh)
+  double boundary = -1;    // > 0: this size along the input segments (--size-boundary)
+  double max = -1;         // > 0: a cap on the size; alone a uniform size (--size-max)
+  double gradation = 0.3;  // (--gradation)
+  int64_t grid = 512;      // grid nodes along the domain's longer side (--size-grid)
+  bool any() const { return !points.empty() || !mesh.empty() || boundary > 0 || max > 0; }
+};
+
 struct MeshOptions {
   // --- bounds ------------------------------------------------------------------------------------------------
   double min_angle_deg = -1;      // >= 0 (below 60): no angle below this (-q<deg>; Ruppert guarantees 20.7); < 0: none
@@ -29,6 +43,7 @@ struct MeshOptions {
   // Refuse crossing segments and segments outside the domain instead of splitting / dropping them with a warning
   // as Triangle does (--strict-segments).
   bool strict_segments = false;
+  bool ignore_holes = false;      // the input's holes are not carved (-O)
   // --- refinement rules --------------------------------------------------------------------------------------
   bool concentric_shells = true;  // false: split segments at midpoints only (--no-shells)
   bool off_centres = true;        // false: plain circumcentres of poor triangles (--circumcentres)
@@ -38,16 +53,20 @@ struct MeshOptions {
   int64_t max_steiner = -1;       // >= 0: at most this many Steiner points (-S<n>)
   int64_t max_iterations = -1;    // >= 0: at most this many iterations (--max-iterations)
   double mean_quality = -1;       // in (0, 1]: stop once the mean quality reaches it (--mean-quality)
+  SizingOptions sizing;           // (--size-*)
   // --- where it runs -----------------------------------------------------------------------------------------
   std::string backend = "auto";   // cpu | vulkan | cuda | auto (--backend)
   int device = -1;                // GPU index (--device); -1: the best one
   uint64_t gpu_memory_budget = 0; // bytes of device memory the Vulkan backend may hold (--gpu-memory); 0: no limit
   bool profile = false;           // GPU time per pass (--profile; see backend_profile_text)
+  bool device_mis = false;        // the independent set chosen on the GPU (--mis device)
+  bool resident = true;           // with device_mis: whole iterations recorded on the GPU (--loop resident|passes)
+  uint32_t resident_batch = 8;    // iterations per submit in the resident loop (--batch)
 
-  // Refinement runs when an angle or area bound, -D or a mean-quality stop is asked for (the CLI's rule);
-  // otherwise the result is the initial triangulation.
+  // Refinement runs when an angle or area bound, -D, a mean-quality stop or a sizing field is asked for (the CLI's
+  // rule); otherwise the result is the initial triangulation.
   bool refines() const {
-    return min_angle_deg >= 0 || max_area > 0 || regional_areas || conforming || mean_quality > 0;
+    return min_angle_deg >= 0 || max_area > 0 || regional_areas || conforming || mean_quality > 0 || sizing.any();
   }
 };
 
@@ -61,7 +80,13 @@ void validate_options(const MeshOptions& o);
 // mean nothing to a library call and are ignored; -r and any other mistake throw OptionError with the CLI's message.
 void apply_switches(const std::string& switches, MeshOptions& o);
 
-// The engine's views of the same request.
+// The gdmr program's command line (and the viewer's, which reads the same switches) as MeshOptions: the one
+// translation of its switches onto a meshing request. Switches about files, messages and checking stay in the
+// CliOptions; the input itself is named by it too (-r: an existing mesh; see MeshSource in api/pipeline.h).
+MeshOptions mesh_options_from(const CliOptions& c);
+
+// The engine's views of the same request: the only translation onto RefineOptions, for every front end. The
+// sizing field is not among them (it is built over the initial mesh: Pipeline::build_sizing).
 RefineOptions refine_options(const MeshOptions& o);
 TriangulateOptions triangulate_options(const MeshOptions& o);
 BackendRequest backend_request(const MeshOptions& o);

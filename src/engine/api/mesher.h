@@ -1,4 +1,5 @@
-// The library's meshing pipeline, the one the CLI runs (src/cli/run_job.cpp), without files or printing:
+// The library's meshing pipeline, without files or printing: api/pipeline.h's stages, the ones the CLI runs
+// (src/cli/run_job.cpp), all run by the constructor:
 //   backend (api/backend_select) -> validate_pslg -> triangulate -> Refiner (refine/driver) -> arrays, stats, check.
 //
 //   gdmr::Mesher m(gdmr::read_input("key.poly"), opt);   // validates, triangulates; throws InputError/OptionError
@@ -18,6 +19,7 @@
 
 #include "api/mesh_arrays.h"
 #include "api/mesh_options.h"
+#include "api/pipeline.h"
 #include "check/checker.h"
 #include "check/quality_stats.h"
 #include "core/mesh.h"
@@ -64,8 +66,9 @@ class Mesher {
   const Mesh& mesh();
   MeshArrays arrays();
   MeshStats stats();
-  // The independent checker (check/checker.h) with the CLI's --check options: the requested bounds are checked
-  // only when stats().bounds_met (and not under -Y/-YY); structure, Delaunay, conformity and area always.
+  // The independent checker (check/checker.h) with the CLI's --check options (Pipeline::check_options): the
+  // requested bounds are checked only when stats().bounds_met (and not under -Y/-YY); structure, Delaunay,
+  // conformity and area always.
   CheckReport check();
 
   const Pslg& input() const;  // as validated: duplicates removed, crossing segments split at shared vertices
@@ -73,8 +76,8 @@ class Mesher {
   Backend& backend();
 
  private:
-  struct State;
-  std::unique_ptr<State> s_;
+  std::unique_ptr<Pipeline> p_;  // on the heap: its Refiner refers to its backend and mesh
+  std::vector<std::string> option_warnings_;
 };
 
 // The whole pipeline in one call.
