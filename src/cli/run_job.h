@@ -1,5 +1,5 @@
-// One run of gdmr, start to finish:
-//   read (read_pslg / read_node) -> validate_pslg -> triangulate -> refine (when -q, -a, -D or --mean-quality)
+// One run of gdmr, start to finish, on the API's pipeline (api/pipeline.h, the stages gdmr::Mesher runs):
+//   read and validate -> triangulate -> refine (when -q, -a, -D, --mean-quality or --size-*)
 //   -> write the requested files -> optional check.
 // The summary goes to `out` (stdout) and warnings and progress to `err` (stderr), both silenced by -Q.
 #pragma once
