@@ -1,17 +1,11 @@
-/* Split points and the small-angle exemption: the same rules as src/engine/refine/segment_rules.cpp. */
+/* Split points and the small-angle exemption: the same rules as src/engine/refine/segment_rules.cpp, the mesh
+ * lookups around the point math of rules_math.h (shell_split_point, midpoint, on_one_shell). */
 
 bool end_flag(uint s, uint v, uint bit_a, uint bit_b) {
   uint f = g_seg_flags.v[s];
   return (g_segments.v[3u * s] == v && (f & bit_a) != 0u) || (g_segments.v[3u * s + 1u] == v && (f & bit_b) != 0u);
 }
 bool small_end(uint s, uint v) { return end_flag(s, v, GDMR_SEG_SMALL_A, GDMR_SEG_SMALL_B); }
-
-/* 2^round(log2 x) without transcendentals (GLSL has none for doubles): x = m 2^e with m in [0.5, 1). */
-double pow2_nearest(double x) {
-  int e;
-  double m = frexp(x, e);
-  return ldexp(1.0LF, m >= 0.70710678118654752LF ? e : e - 1);
-}
 
 /* refine/segment_rules.h acute_ends: does subsegment e meet another subsegment at its org / dst inside one of its
  * triangles (Triangle's "acute" end)? */
@@ -33,16 +27,9 @@ dvec2 split_point(uint e) {
   if ((pc.flags & GDMR_PF_SHELLS) != 0u) {
     bool sa, sb;
     acute_ends(e, sa, sb);
-    if (sa || sb) {
-      dvec2 from = sb ? pb : pa, to = sb ? pa : pb;
-      double len = sqrt(dist2(from, to));
-      double d = pow2_nearest(0.5LF * len);
-      precise dvec2 r = from + (to - from) * (d / len);  /* precise: no fma, as on the host (rules_math.h) */
-      return r;
-    }
+    if (sa || sb) return sb ? shell_split_point(pb, pa) : shell_split_point(pa, pb);
   }
-  precise dvec2 mid = (pa + pb) * 0.5LF;
-  return mid;
+  return midpoint(pa, pb);
 }
 
 bool exempt_small_angle(uint t, Shape sh) {
@@ -59,9 +46,7 @@ bool exempt_small_angle(uint t, Shape sh) {
   if ((a1 == a2 || a1 == b2) && small_end(s1, a1) && small_end(s2, a1)) v = a1;
   else if ((b1 == a2 || b1 == b2) && small_end(s1, b1) && small_end(s2, b1)) v = b1;
   if (v == GDMR_NONE) return false;
-  /* only a pair on one concentric shell around v (kShellTolerance in refine/segment_rules.h) */
-  double d1 = sqrt(dist2(P(p), P(v))), d2 = sqrt(dist2(P(q), P(v)));
-  return abs(d1 - d2) <= 1e-6LF * max(d1, d2);
+  return on_one_shell(P(p), P(q), P(v));  /* only a pair on one concentric shell around v */
 }
 
 /* May subsegment edge e be split (the -Y / -YY switches)? */

@@ -20,6 +20,12 @@
 #define GDMR_PRECISE precise
 #define GDMR_K_QUALITY 6.928203230275509LF     /* 4 sqrt(3) */
 #define GDMR_K_RESOLUTION 5.684341886080802e-14LF /* 2^-44 */
+#define GDMR_K_ONE 1.0LF
+#define GDMR_K_SQRT_HALF 0.70710678118654752LF
+#define GDMR_K_SHELL_TOLERANCE 1e-6LF
+#define GDMR_SQRT(x) sqrt(x)
+#define GDMR_FREXP(x, e) frexp(x, e)
+#define GDMR_LDEXP(x, e) ldexp(x, e)
 #else
 #if defined(__CUDACC__)
 #define GDMR_FN __host__ __device__ inline
@@ -34,6 +40,19 @@
 #define GDMR_PRECISE
 #define GDMR_K_QUALITY 6.928203230275509
 #define GDMR_K_RESOLUTION 0x1p-44
+#define GDMR_K_ONE 1.0
+#define GDMR_K_SQRT_HALF 0.70710678118654752
+#define GDMR_K_SHELL_TOLERANCE 1e-6
+#if defined(__CUDACC__)
+#define GDMR_SQRT(x) sqrt(x)
+#define GDMR_FREXP(x, e) frexp(x, &(e))
+#define GDMR_LDEXP(x, e) ldexp(x, e)
+#else
+#include <cmath>
+#define GDMR_SQRT(x) std::sqrt(x)
+#define GDMR_FREXP(x, e) std::frexp(x, &(e))
+#define GDMR_LDEXP(x, e) std::ldexp(x, e)
+#endif
 #endif
 #define GDMR_MIN(a, b) ((a) < (b) ? (a) : (b))
 #define GDMR_MAX(a, b) ((a) > (b) ? (a) : (b))
@@ -158,6 +177,40 @@ GDMR_FN bool encroaches(GDMR_REAL2 a, GDMR_REAL2 b, GDMR_REAL2 p, double lens) {
   if (!(dot < 0.0)) return false;
   GDMR_PRECISE double lhs = dot * dot, rhs = lens * (ux * ux + uy * uy) * (vx * vx + vy * vy);
   return lhs >= rhs;
+}
+
+/* 2^round(log2 x) from the binary exponent (no transcendentals: GLSL has none for doubles): x = m 2^e with m in
+ * [0.5, 1), and round(log2 x) is e when m >= 2^-1/2. */
+GDMR_FN double pow2_nearest(double x) {
+  int e = 0;
+  double m = GDMR_FREXP(x, e);
+  return GDMR_LDEXP(GDMR_K_ONE, m >= GDMR_K_SQRT_HALF ? e : e - 1);
+}
+
+/* Where a subsegment from its acute end `from` to `to` is split with concentric shells (Ruppert's, Triangle's):
+ * at the power of two nearest half its length from `from` (so in [0.354, 0.707] of it), so that the splits of all
+ * the subsegments around a small input angle land on shared circles and leave no ever shorter edges between them. */
+GDMR_FN GDMR_REAL2 shell_split_point(GDMR_REAL2 from, GDMR_REAL2 to) {
+  GDMR_PRECISE double len = GDMR_SQRT(dist2(from, to));
+  GDMR_PRECISE double f = pow2_nearest(0.5 * len) / len;
+  GDMR_PRECISE double rx = from.x + (to.x - from.x) * f, ry = from.y + (to.y - from.y) * f;
+  return GDMR_MAKE2(rx, ry);
+}
+
+/* The split point of a subsegment without an acute end. */
+GDMR_FN GDMR_REAL2 midpoint(GDMR_REAL2 a, GDMR_REAL2 b) {
+  GDMR_PRECISE double rx = (a.x + b.x) * 0.5, ry = (a.y + b.y) * 0.5;
+  return GDMR_MAKE2(rx, ry);
+}
+
+/* Are vertices p and q on one concentric shell around input vertex v (equidistant from it up to rounding, as
+ * shell splits leave them)? Only such a pair next to a small input angle makes a triangle that no refinement can
+ * fix (the small-angle exemption, docs/CLI.md). */
+GDMR_FN bool on_one_shell(GDMR_REAL2 p, GDMR_REAL2 q, GDMR_REAL2 v) {
+  GDMR_PRECISE double d1 = GDMR_SQRT(dist2(p, v)), d2 = GDMR_SQRT(dist2(q, v));
+  GDMR_PRECISE double diff = GDMR_ABS(d1 - d2);
+  GDMR_PRECISE double tol = GDMR_K_SHELL_TOLERANCE * GDMR_MAX(d1, d2);
+  return diff <= tol;
 }
 
 /* Is a poor triangle too small for its coordinates to be improved? Its shortest edge is below 2^-44 of the largest

@@ -25,11 +25,6 @@ bool small_end(const Mesh& m, const std::vector<uint32_t>& flags, uint32_t s, ui
 
 }  // namespace
 
-double pow2_nearest(double x) {
-  int e = 0;
-  const double m = std::frexp(x, &e);  // x = m 2^e, m in [0.5, 1): round(log2 x) is e when m >= 2^-1/2
-  return std::ldexp(1.0, m >= 0.70710678118654752 ? e : e - 1);
-}
 
 std::vector<uint32_t> small_angle_flags(const Mesh& m, double threshold_deg) {
   std::vector<uint32_t> flags(m.segments.size(), 0);
@@ -80,13 +75,10 @@ Vec2 split_point(const Mesh& m, bool shells, uint32_t e) {
     bool sa = false, sb = false;
     acute_ends(m, e, sa, sb);
     if (sa || sb) {
-      const Vec2 from = sb ? pb : pa, to = sb ? pa : pb;
-      const double len = std::sqrt(dist2(from, to));
-      const double d = pow2_nearest(0.5 * len);  // in [0.354, 0.707] x len
-      return from + (to - from) * (d / len);
+      return sb ? shell_split_point(pb, pa) : shell_split_point(pa, pb);  // core/rules_math.h
     }
   }
-  return (pa + pb) * 0.5;
+  return midpoint(pa, pb);
 }
 
 bool split_keeps_orientation(const Mesh& m, uint32_t e, Vec2 p) {
@@ -111,8 +103,7 @@ bool exempt_small_angle(const Mesh& m, const std::vector<uint32_t>& flags, uint3
     if (!((v == g2.a || v == g2.b) && small_end(m, flags, s1, v) && small_end(m, flags, s2, v))) continue;
     // Only a pair on one concentric shell around v (equidistant from it, as shell splits leave them) makes the
     // triangle unfixable; anything else can still be improved.
-    const double d1 = std::sqrt(dist2(m.points[p], m.points[v])), d2 = std::sqrt(dist2(m.points[q], m.points[v]));
-    return std::fabs(d1 - d2) <= kShellTolerance * std::max(d1, d2);
+    return on_one_shell(m.points[p], m.points[q], m.points[v]);
   }
   return false;
 }

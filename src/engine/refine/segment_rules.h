@@ -17,9 +17,6 @@ namespace gdmr {
 // segment there at all (informational: shells follow acute_ends, from the mesh).
 std::vector<uint32_t> small_angle_flags(const Mesh& m, double threshold_deg);
 
-// 2^round(log2 x), computed exactly from the binary exponent (GLSL has no double log2/exp2; both sides use this).
-double pow2_nearest(double x);
-
 // Does subsegment edge e meet another subsegment at its org (at_a) / dst (at_b) inside one of its two triangles?
 // That is Triangle 1.6's test for an "acute" end: the two segments span a single triangle's corner there.
 void acute_ends(const Mesh& m, uint32_t e, bool& at_a, bool& at_b);
@@ -41,8 +38,8 @@ bool split_keeps_orientation(const Mesh& m, uint32_t e, Vec2 p);
 
 // True when the triangle's shortest edge joins two points lying on different segments that meet at a shared input
 // vertex with a small angle, at the same distance from that vertex (on one concentric shell): such a triangle
-// cannot be improved (splitting it only makes a smaller copy), so refinement leaves it, as Triangle does.
-inline constexpr double kShellTolerance = 1e-6;  // relative: shell points are exact up to rounding
+// cannot be improved (splitting it only makes a smaller copy), so refinement leaves it, as Triangle does. The
+// point math (shell_split_point, midpoint, on_one_shell) is core/rules_math.h's; this is the mesh lookup around it.
 bool exempt_small_angle(const Mesh& m, const std::vector<uint32_t>& flags, uint32_t t);
 
 }  // namespace gdmr

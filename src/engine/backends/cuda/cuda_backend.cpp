@@ -44,7 +44,6 @@ static_assert(offsetof(Candidate, segment) == offsetof(DeviceCandidate, segment)
 static_assert(offsetof(Candidate, fp_begin) == offsetof(DeviceCandidate, fp_begin));
 static_assert(offsetof(Candidate, fp_count) == offsetof(DeviceCandidate, fp_count));
 static_assert(offsetof(Candidate, new_triangles) == offsetof(DeviceCandidate, new_triangles));
-static_assert(cuda::kShellTolerance == kShellTolerance, "the kernels' shell tolerance must be the host's");
 static_assert(sizeof(Vec2) == 16 && sizeof(Segment) == 12, "mesh arrays must be the device layout");
 
 using Counters = GpuCounters;

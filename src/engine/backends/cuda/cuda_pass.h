@@ -17,10 +17,6 @@
 
 namespace gdmr::cuda {
 
-// Relative tolerance of "on one concentric shell" in the small-angle exemption: refine/segment_rules.h's
-// kShellTolerance (cuda_backend.cpp checks that they agree; the kernels do not include that C++20 header).
-inline constexpr double kShellTolerance = 1e-6;
-
 // The scalars of a pass: the Vulkan push-constant block (PassParams in shaders/mesh.glsl) without the table address.
 struct PassParams {
   double ratio_bound2 = std::numeric_limits<double>::infinity();  // squared radius-edge bound (1 / (4 sin^2 theta)); +inf when no angle bound

@@ -15,13 +15,6 @@ __device__ inline bool small_end(const DeviceMesh& m, u32 s, u32 v) {
   return end_flag(m, s, v, GDMR_SEG_SMALL_A, GDMR_SEG_SMALL_B);
 }
 
-// 2^round(log2 x) from the binary exponent: x = m 2^e with m in [0.5, 1) (refine/segment_rules.cpp pow2_nearest).
-__device__ inline double pow2_nearest(double x) {
-  int e = 0;
-  const double m = frexp(x, &e);
-  return ldexp(1.0, m >= 0.70710678118654752 ? e : e - 1);
-}
-
 // refine/segment_rules.h acute_ends: does subsegment e meet another subsegment at its org / dst inside one of its
 // triangles (Triangle's "acute" end)?
 __device__ inline void acute_ends(const DeviceMesh& m, u32 e, bool& at_a, bool& at_b) {
@@ -42,15 +35,9 @@ __device__ inline double2 split_point(const DeviceMesh& m, u32 e) {
   if ((m.pc.flags & GDMR_PF_SHELLS) != 0u) {
     bool sa = false, sb = false;
     acute_ends(m, e, sa, sb);
-    if (sa || sb) {
-      const double2 from = sb ? pb : pa, to = sb ? pa : pb;
-      const double len = sqrt(dist2(from, to));  // correctly rounded in CUDA, as on the host
-      const double d = pow2_nearest(0.5 * len);
-      const double f = d / len;
-      return make_double2(from.x + (to.x - from.x) * f, from.y + (to.y - from.y) * f);
-    }
+    if (sa || sb) return sb ? shell_split_point(pb, pa) : shell_split_point(pa, pb);  // core/rules_math.h
   }
-  return make_double2((pa.x + pb.x) * 0.5, (pa.y + pb.y) * 0.5);
+  return midpoint(pa, pb);
 }
 
 __device__ inline bool exempt_small_angle(const DeviceMesh& m, u32 t, const Shape& sh) {
@@ -70,9 +57,7 @@ __device__ inline bool exempt_small_angle(const DeviceMesh& m, u32 t, const Shap
   if ((a1 == a2 || a1 == b2) && small_end(m, s1, a1) && small_end(m, s2, a1)) v = a1;
   else if ((b1 == a2 || b1 == b2) && small_end(m, s1, b1) && small_end(m, s2, b1)) v = b1;
   if (v == GDMR_NONE) return false;
-  // Only a pair on one concentric shell around v.
-  const double d1 = sqrt(dist2(m.P(p), m.P(v))), d2 = sqrt(dist2(m.P(q), m.P(v)));
-  return fabs(d1 - d2) <= kShellTolerance * fmax(d1, d2);
+  return on_one_shell(m.P(p), m.P(q), m.P(v));  // only a pair on one concentric shell around v
 }
 
 // May subsegment edge e be split (the -Y / -YY switches)?
