@@ -3,6 +3,10 @@
 # the library path, points Vulkan at the NVIDIA driver when the loader does not find it, and records the GPU in
 # "$out/gpu.txt". Expects $out to be set and .devbin/ from scripts/make-device-bundle.sh.
 mkdir -p "$out"
+# The tests find assets/ and tests/data/ through the source path compiled in (make-device-bundle.sh records it):
+# where that path does not exist on this machine, it becomes a link to this checkout.
+baked=$(cat .devbin/source_dir 2>/dev/null || echo /work/main)
+if [ ! -e "$baked/assets" ]; then mkdir -p "$(dirname "$baked")" && ln -sfn "$PWD" "$baked"; fi
 if [ -d .gl ] && ! ldconfig -p | grep -q libvulkan; then
   for f in .gl/*.deb; do dpkg -x "$f" /; done
   ldconfig

@@ -10,8 +10,6 @@ set -uo pipefail
 cd "$(dirname "$0")/.."
 out="${OUT:-out/device}"
 . scripts/device-env.sh
-baked=$(cat .devbin/source_dir 2>/dev/null || echo /work/main)
-if [ ! -e "$baked/assets" ]; then mkdir -p "$(dirname "$baked")" && ln -sfn "$PWD" "$baked"; fi
 echo "== tests $(date -u +%T)"
 timeout "${T_TESTS:-160}" ./.devbin/gdmr_tests --gtest_filter='*vulkan*:*Vk*:*cuda*:*Cuda*:GpuTransfer.*' > "$out/gpu_tests.log" 2>&1
 echo "gdmr_tests exit $?"; grep -E "^\[  FAILED|PASSED|SKIPPED \]|tests ran" "$out/gpu_tests.log" | tail -25

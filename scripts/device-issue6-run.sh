@@ -16,8 +16,6 @@ set -uo pipefail
 cd "$(dirname "$0")/.."
 out="${OUT:-out/device}"
 . scripts/device-env.sh
-baked=$(cat .devbin/source_dir 2>/dev/null || echo /work/main)
-if [ ! -e "$baked/assets" ]; then mkdir -p "$(dirname "$baked")" && ln -sfn "$PWD" "$baked"; fi
 b=./.devbin/bench_backends
 batch="${GDMR_BATCH:-8}"
 # Knobs for a short device lease: GDMR_TEST_SECONDS=0 skips the tests; GDMR_LAKE_AREAS / GDMR_SERIAL_AREAS /

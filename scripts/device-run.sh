@@ -15,8 +15,6 @@ out="${OUT:-out/device}"
 . scripts/device-env.sh  # loader, library path, driver, gpu.txt
 # Most tests find assets/ and tests/data/ through the absolute source path compiled into the binary (the dev
 # machines build in /work/main): make that path resolve on this machine too.
-baked=$(cat .devbin/source_dir 2>/dev/null || echo /work/main)
-if [ ! -e "$baked/assets" ]; then mkdir -p "$(dirname "$baked")" && ln -sfn "$PWD" "$baked"; fi
 timeout "${GDMR_TEST_SECONDS:-200}" ./.devbin/gdmr_tests --gtest_filter='*vulkan*:*Vk*:*cuda*:*Cuda*' > "$out/gpu_tests.log" 2>&1
 echo "gdmr_tests exit $?"
 grep -E "FAILED|PASSED|SKIPPED" "$out/gpu_tests.log" | tail -20
