@@ -326,12 +326,7 @@ class CudaBackend final : public CudaBackendApi {
   void mark_claims_dirty() { claims_dirty_ = true; }
   uint64_t max_dispatch_items() const { return UINT64_MAX; }  // grid-stride kernels: any count
 
-  std::vector<CudaPassProfile> profile() const override {
-    std::vector<CudaPassProfile> out;
-    for (const auto& [name, p] : profile_) out.push_back(p);
-    std::sort(out.begin(), out.end(), [](const CudaPassProfile& a, const CudaPassProfile& b) { return a.ms > b.ms; });
-    return out;
-  }
+  std::vector<CudaPassProfile> profile() const override { return profile_.longest_first(); }
 
   uint64_t device_bytes() const override {
     uint64_t total = 0;
@@ -460,11 +455,7 @@ class CudaBackend final : public CudaBackendApi {
   }
   // With --profile, host-side time of the resident loop and of buffer growth, listed beside the kernels.
   void host_time(const char* name, std::chrono::steady_clock::time_point t0) {
-    if (!profiler_) return;
-    CudaPassProfile& p = profile_[name];
-    p.name = name;
-    p.ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    ++p.dispatches;
+    if (profiler_) profile_.add_host_time(name, t0);
   }
   // Launches a kernel (blocks == 0: one thread per args.p.n item), noting it for error messages and the profile.
   void launch_counted(Kernel k, const PassArgs& a, unsigned blocks, bool profiled) {
@@ -480,7 +471,7 @@ class CudaBackend final : public CudaBackendApi {
   int device_ = 0;
   cudaDeviceProp prop_{};
   std::unique_ptr<CudaProfiler> profiler_;
-  std::map<std::string, CudaPassProfile> profile_;
+  PassProfiles profile_;
   CudaBuffer buf_[GDMR_NUM_BUFFERS];
   CudaStaging staging_;     // pinned slots of the mesh transfers
   uint64_t peak_bytes_ = 0;  // the most device memory held at once since load, transient copies included

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "refine/backend.h"
+#include "refine/pass_profile.h"
 
 namespace gdmr {
 
@@ -18,11 +19,7 @@ struct CudaBackendOptions {
 };
 
 // Cumulative GPU time of one kernel over a run (the Vulkan backend's PassProfile, field for field).
-struct CudaPassProfile {
-  std::string name;
-  double ms = 0;
-  uint64_t dispatches = 0;
-};
+using CudaPassProfile = PassProfile;  // refine/pass_profile.h, as the Vulkan backend's
 
 class CudaBackendApi : public Backend {
  public:

@@ -27,16 +27,13 @@ void CudaProfiler::end() {
   ++used_;
 }
 
-void CudaProfiler::collect(std::map<std::string, CudaPassProfile>& into) {
+void CudaProfiler::collect(PassProfiles& into) {
   for (size_t i = 0; i < used_; ++i) {
     const Slot& s = slots_[i];
     GDMR_CUDA_CHECK(cudaEventSynchronize(s.stop));
     float ms = 0;
     GDMR_CUDA_CHECK(cudaEventElapsedTime(&ms, s.start, s.stop));
-    CudaPassProfile& p = into[s.name];
-    p.name = s.name;
-    p.ms += ms;
-    ++p.dispatches;
+    into.add(s.name, ms, 1);
   }
   used_ = 0;
 }

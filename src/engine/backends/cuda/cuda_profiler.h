@@ -21,7 +21,7 @@ class CudaProfiler {
   void begin(const char* name);  // records the start event of the next launch
   void end();                    // records its stop event
   // Adds the elapsed time of every launch recorded since the last collect() to `into` (waits for their stop events).
-  void collect(std::map<std::string, CudaPassProfile>& into);
+  void collect(PassProfiles& into);
 
  private:
   struct Slot {

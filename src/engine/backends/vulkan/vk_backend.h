@@ -10,6 +10,7 @@
 
 #include "backends/vulkan/vk_pipeline.h"
 #include "refine/backend.h"
+#include "refine/pass_profile.h"
 
 namespace gdmr {
 
@@ -23,11 +24,6 @@ struct VulkanBackendOptions {
 };
 
 // Cumulative GPU time of one pass over a run.
-struct PassProfile {
-  std::string name;
-  double ms = 0;
-  uint64_t dispatches = 0;
-};
 
 class VulkanBackendApi : public Backend {
  public:

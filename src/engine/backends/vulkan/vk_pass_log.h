@@ -2,9 +2,7 @@
 // a failure names the pass (or the step after it) where it happened, and with --profile the GPU time of each pass
 // and the host time of each host step, for `gdmr --profile` and bench_backends.
 #pragma once
-#include <algorithm>
 #include <chrono>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -12,7 +10,7 @@
 #include "backends/vulkan/vk_check.h"
 #include "backends/vulkan/vk_context.h"
 #include "backends/vulkan/vk_pipeline.h"
-#include "refine/backend.h"
+#include "refine/pass_profile.h"
 
 namespace gdmr {
 
@@ -27,12 +25,7 @@ class VkPassLog {
   }
   void collect() {
     if (!profiler_) return;
-    for (const auto& e : profiler_->results()) {
-      PassProfile& p = profile_[e.name];
-      p.name = e.name;
-      p.ms += e.ms;
-      p.dispatches += e.count;
-    }
+    for (const auto& e : profiler_->results()) profile_.add(e.name, e.ms, e.count);
   }
 
   // A pass recorded into the current submit, timed with --profile.
@@ -46,19 +39,10 @@ class VkPassLog {
 
   // With --profile, host-side time of a host step (the resident loop's waits, buffer growth), beside the passes.
   void host_time(const char* name, std::chrono::steady_clock::time_point t0) {
-    if (!profiler_) return;
-    PassProfile& p = profile_[name];
-    p.name = name;
-    p.ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    ++p.dispatches;
+    if (profiler_) profile_.add_host_time(name, t0);
   }
 
-  std::vector<PassProfile> profile() const {
-    std::vector<PassProfile> out;
-    for (auto& [name, p] : profile_) out.push_back(p);
-    std::sort(out.begin(), out.end(), [](const PassProfile& a, const PassProfile& b) { return a.ms > b.ms; });
-    return out;
-  }
+  std::vector<PassProfile> profile() const { return profile_.longest_first(); }
 
   // A failure of the submit itself: re-thrown (same type) naming its passes.
   [[noreturn]] void rethrow_in_submit(const VulkanError& e) const {
@@ -77,7 +61,7 @@ class VkPassLog {
 
  private:
   std::unique_ptr<Profiler> profiler_;
-  std::map<std::string, PassProfile> profile_;
+  PassProfiles profile_;
   std::string passes_;  // the passes recorded in the current submit, for error messages
 };
 
