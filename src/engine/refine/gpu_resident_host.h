@@ -116,31 +116,39 @@ inline uint64_t resident_triangle_limit(uint64_t max_dispatch_items) {
 
 // Capacities for a batch of `iterations`. Every growth halt costs a submit, the batch's remaining (empty) dispatches
 // and a reallocation, so the host reserves for the growth it expects: the per-iteration growth factor of the
-// batches so far (ResidentGrowth), over the whole batch, at least 1.5x and at most 16x. The device halts for more
-// when that is not enough. Work lists are long enough for any flip round (a round queues at most 4 edges per
-// flip, and a flip takes two triangles).
+// batches so far (ResidentGrowth), over the whole batch, at most 16x. The device halts for more when that is not
+// enough. Work lists are long enough for any flip round (a round queues at most 4 edges per flip, and a flip takes
+// two triangles).
 struct ResidentGrowth {
   double per_iteration = 1.5;  // triangles after / before one iteration, from the last batch (a guess before it)
+  // Candidates the latest iteration classified (the pools are sized from it; UINT64_MAX before the first batch) and
+  // the most footprint entries per candidate seen (the footprint pool follows it).
+  uint64_t candidates = UINT64_MAX, winners = UINT64_MAX;
+  double footprint_per_candidate = 8;
+  // After a halt that asked for pools of `cands` candidates or records of `wins` winners: never sized below that.
+  void demand(uint64_t cands, uint64_t wins) {
+    if (candidates != UINT64_MAX) candidates = std::max(candidates, cands);
+    if (winners != UINT64_MAX) winners = std::max(winners, wins);
+  }
   // After a submit that completed `done` iterations taking the mesh from `before` to `after` triangles.
   void observe(uint64_t before, uint64_t after, uint32_t done) {
     if (done > 0 && before > 0 && after >= before) per_iteration = std::pow(double(after) / double(before), 1.0 / done);
   }
-  double headroom(uint32_t iterations) const {
-    return std::clamp(std::pow(per_iteration, double(iterations)), 1.5, 16.0);
-  }
+  double headroom(uint32_t iterations) const { return std::clamp(std::pow(per_iteration, double(iterations)), 1.0, 16.0); }
 };
 template <class B>
 ResidentCapacity reserve_resident(B& b, uint32_t iterations, const ResidentGrowth& growth) {
   const uint64_t nt = b.num_triangles(), nv = b.num_vertices();
   const uint64_t limit = resident_triangle_limit(b.max_dispatch_items());
   if (nt > limit) resident_too_large(nt, limit);
-  // At most ~8M triangles of headroom beyond 1.25x: late batches grow far slower than the last one did (H100, Lake
-  // Superior 110M: without a bound CUDA held 760 B/triangle, 79 GB), and a batch that needs more halts for it (a
-  // growth is one submit on either host: scratch buffers are not copied).
-  const double f = std::min(growth.headroom(iterations), std::max(1.25, 1.0 + double(8u << 20) / std::max<uint64_t>(nt, 1)));
+  // The growth expected, but at most 10% or 2M triangles beyond the mesh, and to exactly that size: the growth
+  // of area-bounded refinement slows over its last batches while the last batch's rate says it will not, and the
+  // peak device memory of a run is its last reservation (H100, Lake Superior 110M: with 2x headroom CUDA held
+  // 760 B/triangle, 79 GB). A batch that needs more halts for it and grows by what its next iteration needs.
+  const double f = std::min(growth.headroom(iterations), 1.0 + std::max(0.1, double(2u << 20) / std::max<uint64_t>(nt, 1)));
   try {
     b.reserve(static_cast<uint32_t>(std::min<double>(nv * f + 1024, GDMR_NONE - 1)),
-              static_cast<uint32_t>(std::min<double>(nt * f + 1024, double(limit))));
+              static_cast<uint32_t>(std::min<double>(nt * f + 1024, double(limit))), true);
   } catch (const LimitError&) {
     // Headroom is an optimisation: under a memory budget (--gpu-memory) or a full device, go on with what fits; the
     // device halts for what an iteration really needs, and only that ends the run at the limit.
@@ -154,7 +162,7 @@ ResidentCapacity reserve_resident(B& b, uint32_t iterations, const ResidentGrowt
   }
   cap.triangles = std::min(cap.triangles, limit);
   try {
-    for (uint32_t k : {GDMR_BUF_WORK_IN, GDMR_BUF_WORK_OUT, GDMR_BUF_WORK_FLAG}) b.ensure(k, 4 * (2 * cap.triangles + 64));
+    for (uint32_t k : {GDMR_BUF_WORK_IN, GDMR_BUF_WORK_OUT, GDMR_BUF_WORK_FLAG}) b.ensure(k, 4 * (2 * cap.triangles + 64), true);
   } catch (const LimitError&) {
     // The batch may then reach only as many triangles as the work lists serve (a growth halt asks for more).
     const uint64_t work = std::min({b.buffer_bytes(GDMR_BUF_WORK_IN), b.buffer_bytes(GDMR_BUF_WORK_OUT),
@@ -162,12 +170,25 @@ ResidentCapacity reserve_resident(B& b, uint32_t iterations, const ResidentGrowt
     cap.triangles = std::min(cap.triangles, work > 128 ? (work - 64) / 2 : 0);
   }
   b.ensure(GDMR_BUF_SCAN, 8 * gpu_scan_tiles(cap.triangles));
-  // Candidate pools and winner records for a third of the triangles (a classify or a set that needs more halts the
-  // batch, which runs again after they grow: cheap early, when meshes are small and poor triangles many).
+  // Candidate pools and winner records for what the batch is expected to classify: the latest iteration's
+  // candidates and winners (or more, where a halt asked for more) grown as the mesh is expected to grow (f), with a
+  // quarter more, at most one per triangle; before the first batch, a third of the triangles. Pools far larger
+  // are shrunk (scratch: nothing is copied): the poor triangles fall to a few percent of the mesh over the last
+  // batches, and a pool sized for the busiest iteration would be most of the peak. A classify or a set that needs
+  // more halts the batch, which runs again after they grow.
+  auto expect = [&](uint64_t last) {
+    if (last == UINT64_MAX) return cap.triangles / 3 + 1;
+    return std::max(last, std::min<uint64_t>(cap.triangles, static_cast<uint64_t>(1.25 * double(last) * f) + 4096));
+  };
+  const uint64_t pool = expect(growth.candidates), wins = std::min(pool, expect(growth.winners));
+  const uint64_t fp = static_cast<uint64_t>(double(pool) * growth.footprint_per_candidate);
+  b.shrink_scratch(GDMR_BUF_CANDS, 56 * pool);
+  b.shrink_scratch(GDMR_BUF_FOOTPRINT, 4 * fp);
+  b.shrink_scratch(GDMR_BUF_WINNERS, 16 * wins);
   try {
-    b.ensure(GDMR_BUF_CANDS, 56 * (cap.triangles / 3));
-    b.ensure(GDMR_BUF_FOOTPRINT, 4 * 8 * (cap.triangles / 3));
-    b.ensure(GDMR_BUF_WINNERS, 16 * (cap.triangles / 3));
+    b.ensure(GDMR_BUF_CANDS, 56 * pool, true);
+    b.ensure(GDMR_BUF_FOOTPRINT, 4 * fp, true);
+    b.ensure(GDMR_BUF_WINNERS, 16 * wins, true);
   } catch (const LimitError&) {
     // As above: the pools then grow when a classify or a set overflows them.
   }
@@ -180,7 +201,8 @@ ResidentCapacity reserve_resident(B& b, uint32_t iterations, const ResidentGrowt
 // its halt. Returns true when the batch is over (all iterations done, or a stop the driver must see); false when
 // the host must submit again (`iterations` and `room` then count what is left).
 template <class B>
-bool resident_outcome(B& b, const uint32_t* loop, uint32_t& iterations, uint64_t& room, ResidentBatch& out) {
+bool resident_outcome(B& b, const uint32_t* loop, uint32_t& iterations, uint64_t& room, ResidentGrowth& growth,
+                      ResidentBatch& out) {
   const uint32_t done = loop[GDMR_LOOP_DONE];
   for (uint32_t k = 0; k < done; ++k) {
     out.iterations.push_back(resident_iteration(loop, k));
@@ -203,6 +225,9 @@ bool resident_outcome(B& b, const uint32_t* loop, uint32_t& iterations, uint64_t
       if (c.pools_overflowed()) {  // twice what this classify wanted: the next iterations want more
         b.ensure(GDMR_BUF_CANDS, uint64_t(56) * 2 * c.v[GDMR_CNT_CANDS] + 56);
         b.ensure(GDMR_BUF_FOOTPRINT, uint64_t(4) * 2 * c.v[GDMR_CNT_FOOTPRINT] + 4);
+        growth.demand(c.v[GDMR_CNT_CANDS], 0);
+        if (c.v[GDMR_CNT_CANDS] > 0)
+          growth.footprint_per_candidate = std::max(growth.footprint_per_candidate, double(c.v[GDMR_CNT_FOOTPRINT]) / c.v[GDMR_CNT_CANDS]);
       }
       if (loop[GDMR_LOOP_NEED_TRIS] > GDMR_MAX_TRIANGLES)
         throw LimitError("mesh would exceed the 2^30 triangles an edge reference can address");
@@ -215,14 +240,15 @@ bool resident_outcome(B& b, const uint32_t* loop, uint32_t& iterations, uint64_t
       };
       try {
         b.reserve(ahead(loop[GDMR_LOOP_NEED_VERTS], loop[GDMR_LOOP_NV], GDMR_NONE - 1),
-                  ahead(loop[GDMR_LOOP_NEED_TRIS], loop[GDMR_LOOP_NT], GDMR_MAX_TRIANGLES));
+                  ahead(loop[GDMR_LOOP_NEED_TRIS], loop[GDMR_LOOP_NT], GDMR_MAX_TRIANGLES), true);
       } catch (const LimitError&) {  // no room ahead: what this iteration needs, or the limit ends the run
-        b.reserve(std::max(loop[GDMR_LOOP_NEED_VERTS], loop[GDMR_LOOP_NV]), std::max(loop[GDMR_LOOP_NEED_TRIS], loop[GDMR_LOOP_NT]));
+        b.reserve(std::max(loop[GDMR_LOOP_NEED_VERTS], loop[GDMR_LOOP_NV]), std::max(loop[GDMR_LOOP_NEED_TRIS], loop[GDMR_LOOP_NT]), true);
       }
       // Work lists for the triangles asked for (else the batch's capacity would not rise and it would halt again).
       for (uint32_t k : {GDMR_BUF_WORK_IN, GDMR_BUF_WORK_OUT, GDMR_BUF_WORK_FLAG})
-        b.ensure(k, 4 * (2 * uint64_t(std::max(loop[GDMR_LOOP_NEED_TRIS], loop[GDMR_LOOP_NT])) + 64));
+        b.ensure(k, 4 * (2 * uint64_t(std::max(loop[GDMR_LOOP_NEED_TRIS], loop[GDMR_LOOP_NT])) + 64), true);
       const uint64_t need_w = loop[GDMR_LOOP_NEED_WINNERS];
+      growth.demand(0, need_w);
       b.ensure(GDMR_BUF_WINNERS, 16 * 2 * need_w);
       for (uint32_t k : {GDMR_BUF_WORK_IN, GDMR_BUF_WORK_OUT, GDMR_BUF_WORK_FLAG}) b.ensure(k, 4 * 6 * need_w);
       return false;
@@ -249,14 +275,23 @@ void run_resident_batches(B& b, uint32_t iterations, uint64_t room, double stop,
                           ResidentBatch& out, Submit&& submit) {
   iterations = std::min(iterations, kMaxResidentBatch);
   std::vector<uint32_t> loop(GDMR_LOOP_WORDS(kMaxResidentBatch));
+  uint32_t stalled = 0;  // submits in a row that completed no iteration
   while (iterations > 0) {
     const ResidentCapacity cap = reserve_resident(b, iterations, growth);
     submit(cap, resident_loop_block(b.num_triangles(), b.num_vertices(), room, stop, cap), iterations, loop.data());
     ++out.submits;
     const uint64_t before = b.num_triangles();
     const size_t done_before = out.iterations.size();
-    const bool over = resident_outcome(b, loop.data(), iterations, room, out);
+    const bool over = resident_outcome(b, loop.data(), iterations, room, growth, out);
     growth.observe(before, b.num_triangles(), static_cast<uint32_t>(out.iterations.size() - done_before));
+    if (out.iterations.size() > done_before) {
+      growth.candidates = out.iterations.back().candidates;
+      growth.winners = out.iterations.back().winners;
+      stalled = 0;
+    } else if (++stalled > 16) {  // every halt grows what it asked for: a loop of halts is a bug, not a hang
+      throw std::logic_error("resident loop: 16 submits in a row completed no iteration (halt " +
+                             std::to_string(loop[GDMR_LOOP_HALT]) + ")");
+    }
     if (over) return;
   }
 }

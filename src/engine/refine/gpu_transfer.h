@@ -261,13 +261,14 @@ void gpu_fetch_mesh(Mesh& out, uint32_t nv, uint32_t nt, Slots&& slots, Plain&& 
 }
 
 // Grows every per-vertex and per-triangle buffer of either host for `vertices` and `triangles` (b.ensure(buffer,
-// bytes) grows one).
+// bytes, exact) grows one: to exactly that with `exact`, the resident loop's sized reservations; else by at least
+// 1.5x, amortising the host-driven passes' growth one iteration at a time).
 template <class B>
-void gpu_reserve(B& b, uint32_t vertices, uint32_t triangles) {
+void gpu_reserve(B& b, uint32_t vertices, uint32_t triangles, bool exact = false) {
   if (triangles > GDMR_MAX_TRIANGLES) throw LimitError("mesh would exceed the 2^30 triangles an edge reference can address");
   for (uint32_t k = 0; k < GDMR_NUM_BUFFERS; ++k) {
-    if (kGpuBuffers[k].per == GpuPer::kVertex) b.ensure(k, kGpuBuffers[k].bytes * uint64_t(vertices));
-    if (kGpuBuffers[k].per == GpuPer::kTriangle) b.ensure(k, kGpuBuffers[k].bytes * uint64_t(triangles));
+    if (kGpuBuffers[k].per == GpuPer::kVertex) b.ensure(k, kGpuBuffers[k].bytes * uint64_t(vertices), exact);
+    if (kGpuBuffers[k].per == GpuPer::kTriangle) b.ensure(k, kGpuBuffers[k].bytes * uint64_t(triangles), exact);
   }
 }
 

@@ -350,16 +350,24 @@ class CudaBackend final : public CudaBackendApi {
   // Grows a buffer to at least `bytes` (geometrically, so repeated growth stays amortised). Scratch buffers
   // (gpu_buffer_preserved) come fresh and zero-filled, the old one freed first; the mesh arrays are copied, the
   // old and the new held together for the copy (counted in the peak).
-  void ensure(uint32_t b, size_t bytes) {
+  // Grows buffer b (refine/gpu_transfer.h gpu_reserve says what `exact` means); each kept buffer is copied on its
+  // own, so only its old block is held beside the new one.
+  void ensure(uint32_t b, size_t bytes, bool exact = false) {
     if (buf_[b].size() >= bytes) return;
     const auto t0 = std::chrono::steady_clock::now();
     const bool keep = gpu_buffer_preserved(b, work_count_);
     const size_t old = buf_[b].size();
-    buf_[b].grow(std::max<size_t>(bytes, old + old / 2), keep);
+    buf_[b].grow(exact ? bytes : std::max<size_t>(bytes, old + old / 2), keep);
     peak_bytes_ = std::max(peak_bytes_, device_bytes() + (keep ? old : 0));
     host_time("host: buffer growth", t0);
   }
-  void reserve(uint32_t vertices, uint32_t triangles) { gpu_reserve(*this, vertices, triangles); }
+  // A scratch pool holding more than twice `bytes` is replaced by a zero-filled block of `bytes`.
+  void shrink_scratch(uint32_t b, size_t bytes) {
+    if (buf_[b].size() <= 2 * bytes) return;
+    buf_[b] = CudaBuffer();
+    buf_[b] = CudaBuffer(bytes, kGpuBuffers[b].name);
+  }
+  void reserve(uint32_t vertices, uint32_t triangles, bool exact = false) { gpu_reserve(*this, vertices, triangles, exact); }
   // The lists trade places: what this pass queued is what the next one reads (the next launch carries the new
   // pointers, so nothing else needs updating).
   void swap_work(uint32_t count) {

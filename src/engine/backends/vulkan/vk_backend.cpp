@@ -8,6 +8,7 @@
 #include <map>
 
 #include "backends/vulkan/vk_buffer.h"
+#include "backends/vulkan/vk_buffer_set.h"
 #include "backends/vulkan/vk_check.h"
 #include "backends/vulkan/vk_context.h"
 #include "backends/vulkan/vk_pass_log.h"
@@ -31,13 +32,6 @@ struct PassParams {
 static_assert(sizeof(PassParams) == 80, "PassParams must match shaders/mesh.glsl");
 
 using Counters = GpuCounters;
-
-// A grown buffer whose new block (target) still waits for its copy from the old block (keep bytes) and zero fill.
-struct PendingGrowth {
-  VkBufferBox old;
-  VkBuffer target;
-  VkDeviceSize keep;
-};
 
 class VulkanBackend final : public VulkanBackendApi {
  public:
@@ -85,13 +79,10 @@ class VulkanBackend final : public VulkanBackendApi {
     nv_ = mesh.num_vertices();
     nt_ = mesh.num_triangles();
     ns_ = static_cast<uint32_t>(mesh.segments.size());
-    growth_pending_.clear();
-    for (auto& b : buf_) b = VkBufferBox();  // a reused backend frees the previous run's buffers first
-    for (uint32_t b = 0; b < GDMR_NUM_BUFFERS; ++b) {
-      const VkDeviceSize bytes = kGpuBuffers[b].bytes * gpu_initial_count(b, mesh, opt);
-      check_budget(bytes, kGpuBuffers[b].name);
-      buf_[b] = VkBufferBox(*ctx_, bytes, kGpuBuffers[b].name);
-    }
+    table_ = VkBufferBox();
+    buf_.reset(*ctx_, opt_.memory_budget, 8 * GDMR_NUM_BUFFERS);  // a reused backend frees the previous run's first
+    for (uint32_t b = 0; b < GDMR_NUM_BUFFERS; ++b)
+      buf_.create(b, kGpuBuffers[b].bytes * gpu_initial_count(b, mesh, opt), kGpuBuffers[b].name);
     gpu_upload_mesh(mesh, [&](uint64_t total) -> VkStagingSlots& { return staging_slots(total); },
                     [&](const GpuArrayTransfer& a) { buf_[a.buffer].upload_bytes(a.host, a.bytes); });
     if (ns_) {
@@ -102,7 +93,6 @@ class VulkanBackend final : public VulkanBackendApi {
     if (opt.sizing) buf_[GDMR_BUF_SIZING].upload(opt.sizing->data());
     for (uint32_t b : {GDMR_BUF_EDGE_CLAIM, GDMR_BUF_TRI_MARK, GDMR_BUF_FLIP_CLAIM}) buf_[b].fill(0);
     table_ = VkBufferBox(*ctx_, 8 * GDMR_NUM_BUFFERS, "buffer table");
-    peak_bytes_ = device_bytes();
     table_dirty_ = true;
     work_count_ = 0;
     epoch_ = 0;
@@ -265,7 +255,7 @@ class VulkanBackend final : public VulkanBackendApi {
   VkStagingSlots& staging_slots(uint64_t total) {
     if (!slots_) slots_ = std::make_unique<VkStagingSlots>(*ctx_);
     slots_->prepare(total);
-    slots_->bind(buf_);
+    slots_->bind(buf_.data());
     return *slots_;
   }
 
@@ -286,26 +276,8 @@ class VulkanBackend final : public VulkanBackendApi {
   VkBuffer buffer(uint32_t which) const override { return buf_[which].handle(); }
   VkDeviceAddress buffer_address(uint32_t which) const override { return buf_[which].device_address(); }
 
-  static std::string mib(uint64_t bytes) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.1f", bytes / 1048576.0);
-    return buf;
-  }
-  // --gpu-memory: growing past the budget ends the run with a LimitError naming the buffer, before allocating.
-  void check_budget(VkDeviceSize extra, const char* what) const {
-    if (!opt_.memory_budget) return;
-    const uint64_t after = device_bytes() + extra;
-    if (after > opt_.memory_budget)
-      throw LimitError("GPU memory budget of " + mib(opt_.memory_budget) + " MiB exceeded: growing " + what +
-                       " would hold " + mib(after) + " MiB");
-  }
-
-  uint64_t device_bytes() const override {
-    uint64_t total = table_.size();
-    for (const auto& b : buf_) total += b.size();
-    return total;
-  }
-  uint64_t peak_device_bytes() const override { return std::max(peak_bytes_, device_bytes()); }
+  uint64_t device_bytes() const override { return table_.size() + buf_.bytes(); }
+  uint64_t peak_device_bytes() const override { return buf_.peak_bytes(); }
 
   PassParams params(uint32_t n) const {
     PassParams p = params_;
@@ -318,65 +290,22 @@ class VulkanBackend final : public VulkanBackendApi {
     return p;
   }
 
-  // Grows a buffer to at least `bytes` (geometrically, so repeated growth stays amortised). The new block is
-  // allocated now; its contents come with the next flush_growth(), one submit for every buffer grown since the
-  // last (a reserve grows a dozen at once). Scratch buffers (gpu_buffer_preserved) are freed first and only
-  // zero-filled; the mesh arrays are copied, the old block held until the flush (counted in the peak). A buffer
-  // grown twice before a flush copies once, from its first block.
-  void ensure(uint32_t b, VkDeviceSize bytes) {
-    if (buf_[b].size() >= bytes) return;
-    const VkDeviceSize old = buf_[b].size();
-    const VkDeviceSize grown = std::max<VkDeviceSize>(bytes, old + old / 2);
-    check_budget(grown - old, kGpuBuffers[b].name);
+  // Growth (VkBufferSet): the mesh arrays and a work list still being read keep their contents, the rest is
+  // scratch; every change of a block re-uploads the address table before the next pass.
+  void ensure(uint32_t b, VkDeviceSize bytes, bool exact = false) {
     const auto t0 = std::chrono::steady_clock::now();
-    auto pending = std::find_if(growth_pending_.begin(), growth_pending_.end(),
-                                [&](const PendingGrowth& g) { return g.target == buf_[b].handle(); });
-    if (pending != growth_pending_.end() || !gpu_buffer_preserved(b, work_count_)) {
-      // Nothing in the block needs keeping (scratch, or grown since the last flush and not yet filled).
-      buf_[b] = VkBufferBox();
-      try {
-        buf_[b] = VkBufferBox(*ctx_, grown, kGpuBuffers[b].name);
-      } catch (...) {
-        buf_[b] = VkBufferBox(*ctx_, old, kGpuBuffers[b].name);  // what was just freed
-        retarget_growth(pending, b);
-        throw;
-      }
-      retarget_growth(pending, b);
-    } else {
-      VkBufferBox bigger(*ctx_, grown, kGpuBuffers[b].name);  // throws GpuMemoryError, leaving this buffer intact
-      growth_pending_.push_back({std::move(buf_[b]), bigger.handle(), old});
-      buf_[b] = std::move(bigger);
-    }
-    uint64_t held = device_bytes();
-    for (const PendingGrowth& g : growth_pending_) held += g.old.size();
-    peak_bytes_ = std::max(peak_bytes_, held);
+    if (!buf_.ensure(b, bytes, gpu_buffer_preserved(b, work_count_), exact)) return;
     log_.host_time("host: buffer growth", t0);
     table_dirty_ = true;
   }
-  // The pending fill (and copy) of buffer b now goes to its new block; a new entry for a scratch buffer.
-  void retarget_growth(std::vector<PendingGrowth>::iterator pending, uint32_t b) {
-    if (pending != growth_pending_.end()) pending->target = buf_[b].handle();
-    else growth_pending_.push_back({VkBufferBox(), buf_[b].handle(), 0});
+  void shrink_scratch(uint32_t b, VkDeviceSize bytes) {
+    if (buf_.shrink_scratch(b, bytes)) table_dirty_ = true;
   }
-  // One submit for every buffer grown since the last: copy the kept part, zero the rest, free the old blocks.
   void flush_growth() {
-    if (growth_pending_.empty()) return;
     const auto t0 = std::chrono::steady_clock::now();
-    ctx_->submit_and_wait([&](VkCommandBuffer cmd) {
-      full_barrier(cmd);
-      for (const PendingGrowth& g : growth_pending_) {
-        if (g.keep) {
-          const VkBufferCopy region{0, 0, g.keep};
-          vkCmdCopyBuffer(cmd, g.old.handle(), g.target, 1, &region);
-        }
-        vkCmdFillBuffer(cmd, g.target, g.keep, VK_WHOLE_SIZE, 0);
-      }
-      full_barrier(cmd);
-    });
-    growth_pending_.clear();
-    log_.host_time("host: buffer growth", t0);
+    if (buf_.flush()) log_.host_time("host: buffer growth", t0);
   }
-  void reserve(uint32_t vertices, uint32_t triangles) { gpu_reserve(*this, vertices, triangles); }
+  void reserve(uint32_t vertices, uint32_t triangles, bool exact = false) { gpu_reserve(*this, vertices, triangles, exact); }
   void sync_table() {
     flush_growth();  // before anything reads the grown buffers (or the table upload's submit could overtake it)
     if (!table_dirty_) return;
@@ -386,7 +315,7 @@ class VulkanBackend final : public VulkanBackendApi {
     table_dirty_ = false;
   }
   void swap_work(uint32_t count) {
-    std::swap(buf_[GDMR_BUF_WORK_IN], buf_[GDMR_BUF_WORK_OUT]);
+    buf_.swap(GDMR_BUF_WORK_IN, GDMR_BUF_WORK_OUT);
     table_dirty_ = true;
     work_count_ = count;
   }
@@ -520,10 +449,8 @@ class VulkanBackend final : public VulkanBackendApi {
   bool claims_dirty_ = false;  // mis_claim / win_at hold marks the resident loop must clear first
   ResidentGrowth growth_;      // how fast the mesh grew in the resident loop's last batch
   VkPassLog log_;  // the passes of the current submit (for error messages) and, with --profile, their times
-  VkBufferBox buf_[GDMR_NUM_BUFFERS];
-  std::vector<PendingGrowth> growth_pending_;
+  VkBufferSet buf_;  // the table buffers (GDMR_BUF_* order) and their growth
   std::unique_ptr<VkStagingSlots> slots_;  // the mesh transfers' staging slots
-  uint64_t peak_bytes_ = 0;  // the most device memory held at once since load, old blocks awaiting a copy included
   VkBufferBox table_;
   bool table_dirty_ = true;
   PassParams params_;

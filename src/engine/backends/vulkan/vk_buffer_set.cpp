@@ -1,0 +1,114 @@
+#include "backends/vulkan/vk_buffer_set.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+#include "backends/vulkan/vk_context.h"
+#include "backends/vulkan/vk_pipeline.h"
+
+namespace gdmr {
+namespace {
+std::string mib(uint64_t bytes) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", bytes / 1048576.0);
+  return buf;
+}
+}  // namespace
+
+void VkBufferSet::reset(VkContext& ctx, uint64_t budget, uint64_t fixed_bytes) {
+  pending_.clear();
+  for (auto& b : buf_) b = VkBufferBox();
+  ctx_ = &ctx;
+  budget_ = budget;
+  fixed_ = fixed_bytes;
+  peak_ = 0;
+}
+
+void VkBufferSet::create(uint32_t b, VkDeviceSize bytes, const char* name) {
+  check_budget(bytes, name);
+  buf_[b] = VkBufferBox(*ctx_, bytes, name);
+  note_peak();
+}
+
+// --gpu-memory: growing past the budget ends the run with a LimitError naming the buffer, before allocating.
+void VkBufferSet::check_budget(VkDeviceSize extra, const char* what) const {
+  if (!budget_) return;
+  const uint64_t after = fixed_ + bytes() + extra;
+  if (after > budget_)
+    throw LimitError("GPU memory budget of " + mib(budget_) + " MiB exceeded: growing " + what + " would hold " +
+                     mib(after) + " MiB");
+}
+
+uint64_t VkBufferSet::bytes() const {
+  uint64_t total = 0;
+  for (const auto& b : buf_) total += b.size();
+  return total;
+}
+uint64_t VkBufferSet::peak_bytes() const { return std::max(peak_, fixed_ + bytes()); }
+void VkBufferSet::note_peak() {
+  uint64_t held = fixed_ + bytes();
+  for (const Pending& g : pending_) held += g.old.size();
+  peak_ = std::max(peak_, held);
+}
+
+bool VkBufferSet::ensure(uint32_t b, VkDeviceSize bytes, bool keep, bool exact) {
+  if (buf_[b].size() >= bytes) return false;
+  const VkDeviceSize old = buf_[b].size();
+  const VkDeviceSize grown = exact ? bytes : std::max<VkDeviceSize>(bytes, old + old / 2);
+  const std::string name = buf_[b].name();
+  check_budget(grown - old, name.c_str());
+  auto pending = std::find_if(pending_.begin(), pending_.end(), [&](const Pending& g) { return g.target == buf_[b].handle(); });
+  if (pending != pending_.end() || !keep) {
+    // Nothing in the block needs keeping (scratch, or grown since the last flush and not yet filled).
+    buf_[b] = VkBufferBox();
+    try {
+      buf_[b] = VkBufferBox(*ctx_, grown, name);
+    } catch (...) {
+      buf_[b] = VkBufferBox(*ctx_, old, name);  // what was just freed
+      if (pending != pending_.end()) pending->target = buf_[b].handle();
+      else pending_.push_back({VkBufferBox(), buf_[b].handle(), 0});
+      throw;
+    }
+    if (pending != pending_.end()) pending->target = buf_[b].handle();
+    else pending_.push_back({VkBufferBox(), buf_[b].handle(), 0});
+    note_peak();
+    return true;
+  }
+  VkBufferBox bigger(*ctx_, grown, name);  // throws GpuMemoryError, leaving this buffer intact
+  pending_.push_back({std::move(buf_[b]), bigger.handle(), old});
+  buf_[b] = std::move(bigger);
+  note_peak();
+  flush();  // the old block goes now: see the header
+  return true;
+}
+
+bool VkBufferSet::shrink_scratch(uint32_t b, VkDeviceSize bytes) {
+  if (buf_[b].size() <= 2 * bytes) return false;
+  const std::string name = buf_[b].name();
+  auto pending = std::find_if(pending_.begin(), pending_.end(), [&](const Pending& g) { return g.target == buf_[b].handle(); });
+  buf_[b] = VkBufferBox();
+  buf_[b] = VkBufferBox(*ctx_, bytes, name);  // smaller than what was just freed
+  if (pending != pending_.end()) pending->target = buf_[b].handle();
+  else pending_.push_back({VkBufferBox(), buf_[b].handle(), 0});
+  return true;
+}
+
+bool VkBufferSet::flush() {
+  if (pending_.empty()) return false;
+  ctx_->submit_and_wait([&](VkCommandBuffer cmd) {
+    full_barrier(cmd);
+    for (const Pending& g : pending_) {
+      if (g.keep) {
+        const VkBufferCopy region{0, 0, g.keep};
+        vkCmdCopyBuffer(cmd, g.old.handle(), g.target, 1, &region);
+      }
+      vkCmdFillBuffer(cmd, g.target, g.keep, VK_WHOLE_SIZE, 0);
+    }
+    full_barrier(cmd);
+  });
+  pending_.clear();
+  return true;
+}
+
+}  // namespace gdmr
