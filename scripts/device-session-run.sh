@@ -39,6 +39,16 @@ if [ "${SKIP_PAPER:-0}" != 1 ]; then
     --csv "$out/paper_q30_device.csv" > "$out/paper_q30_device.md" 2>&1
   echo "exit $?"; tail -30 "$out/paper_q30_device.md"
 fi
+echo "== crossover: the CLI end to end (device creation included), wall seconds $(date -u +%T)"
+for a in 20 5 1.25 0.3 0.08; do
+  for be in cpu cuda vulkan; do
+    mis=(); [ "$be" != cpu ] && mis=(--mis device)
+    t0=$(date +%s.%N); timeout 60 ./.devbin/gdmr -Q -pq30a$a --backend $be "${mis[@]}" --output /tmp/xover assets/lake_superior.poly --stats /tmp/xover.json
+    rc=$?; t1=$(date +%s.%N)
+    tri=$(grep -o '"triangles": *[0-9]*' /tmp/xover.json 2>/dev/null | head -1 | grep -o '[0-9]*$')
+    echo "crossover a=$a backend=$be rc=$rc triangles=$tri seconds=$(awk "BEGIN { print $t1 - $t0 }")" | tee -a "$out/crossover.txt"
+  done
+done
 bench lake256 new 120 0.000493
 [ -n "${GDMR_LARGEST_AREA:-}" ] && bench lake_largest new 150 "$GDMR_LARGEST_AREA"
 echo "== end $(date -u +%T)"
