@@ -41,6 +41,7 @@ if [ "${SKIP_PAPER:-0}" != 1 ]; then
 fi
 echo "== crossover: the CLI end to end (device creation included), wall seconds $(date -u +%T)"
 for a in 20 5 1.25 0.3 0.08; do
+  timeout 60 ./.devbin/gdmr -V -pq30a$a --backend auto --output /tmp/xover assets/lake_superior.poly | grep -E "^(backend|refine) " | tee -a "$out/crossover.txt"
   for be in cpu cuda vulkan; do
     mis=(); [ "$be" != cpu ] && mis=(--mis device)
     t0=$(date +%s.%N); timeout 60 ./.devbin/gdmr -Q -pq30a$a --backend $be "${mis[@]}" --output /tmp/xover assets/lake_superior.poly --stats /tmp/xover.json

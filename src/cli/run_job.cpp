@@ -150,6 +150,7 @@ int run_job(const CliOptions& o, std::ostream& out, std::ostream& err) {
   if (o.refines()) {
     Progress progress(err, talk, o.verbose >= 2);
     p.start_refinement();
+    say(out, talk && o.verbose >= 1 && !p.auto_note().empty(), "backend", p.auto_note());
     // Ctrl-C stops at the end of the iteration (interrupt.h).
     report = p.run([&](const IterationStats& it) { return progress(it) && !interrupted(); });
     s_refine = p.seconds_refine();

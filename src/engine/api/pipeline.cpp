@@ -46,10 +46,35 @@ Pipeline::Pipeline(const MeshOptions& opt) : opt_(opt) {
   ropt_ = gdmr::refine_options(opt);
   // The backend first: an unavailable one fails before any work on the input (a wrong --backend is reported
   // before a bad input file).
-  std::string why_not;
-  backend_ = make_backend(backend_request(opt), why_not);
-  if (!backend_) throw OptionError(why_not);
+  // `auto` on a machine that may have a GPU waits for the initial mesh: the expected size decides (resolve_backend).
+  if (backend_request(opt).name == "auto" && auto_may_use_gpu()) {
+    auto_deferred_ = true;
+  } else {
+    std::string why_not;
+    backend_ = make_backend(backend_request(opt), why_not);
+    if (!backend_) throw OptionError(why_not);
+  }
   no_refinement_.stop_message = "no refinement requested";
+}
+
+void Pipeline::resolve_backend() {
+  if (!auto_deferred_) return;
+  auto_deferred_ = false;
+  const uint64_t expected = opt_.refines() ? expected_refined_triangles(init_.mesh, ropt_) : 0;
+  std::string why_not;
+  if (expected < kAutoGpuMinTriangles) {
+    backend_ = make_cpu_backend();
+    auto_note_ = "auto: cpu, about " + std::to_string(expected) + " triangles expected (a GPU pays off from " +
+                 std::to_string(kAutoGpuMinTriangles) + ")";
+  } else {
+    backend_ = make_backend(backend_request(opt_), why_not);  // auto never fails: the cpu backend is its last choice
+    auto_note_ = "auto: " + backend_->name() + ", about " + std::to_string(expected) + " triangles expected";
+  }
+}
+
+Backend& Pipeline::backend() {
+  resolve_backend();
+  return *backend_;
 }
 
 Pipeline::~Pipeline() = default;
@@ -110,6 +135,7 @@ void Pipeline::start_refinement() {
   if (!opt_.refines()) return;
   // Vertex attributes are interpolated at free Steiner points in the initial mesh (io/vertex_attributes.h).
   if (input_.num_point_attrs > 0) initial_ = init_.mesh;
+  resolve_backend();
   refine_start_ = Clock::now();
   refiner_.emplace(*backend_, init_.mesh, ropt_);  // uploads the mesh to a GPU backend
 }

@@ -88,7 +88,12 @@ class Pipeline {
   const MeshOptions& options() const { return opt_; }
   const RefineOptions& refine_options() const { return ropt_; }
   std::optional<SizingSummary> sizing() const;
-  Backend& backend() { return *backend_; }
+  // The backend. `auto` where a GPU may exist is chosen at start_refinement() (or here, if asked first) from the
+  // refined size the initial mesh and bounds lead to expect: cpu below kAutoGpuMinTriangles (api/backend_select.h).
+  Backend& backend();
+  // How `auto` chose, for -V ("auto: cpu, about 5200 triangles expected ..."); empty for a named backend or where
+  // no GPU device node exists (auto is then cpu without asking).
+  const std::string& auto_note() const { return auto_note_; }
   double domain_area() const { return init_.domain_area; }
   // -r: what was read besides the mesh (counts, flips, attributes); valid after read(); its mesh moves into the
   // pipeline at triangulate().
@@ -117,10 +122,13 @@ class Pipeline {
  private:
   using Clock = std::chrono::steady_clock;
   void finish();  // fetches the final mesh once refinement has stopped
+  void resolve_backend();
 
   MeshOptions opt_;
   RefineOptions ropt_;
   std::unique_ptr<Backend> backend_;
+  bool auto_deferred_ = false;  // `auto` waits for the initial mesh (resolve_backend)
+  std::string auto_note_;
   Pslg input_;
   ExistingMesh existing_;
   bool from_existing_ = false;
