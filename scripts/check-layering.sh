@@ -1,7 +1,9 @@
 #!/bin/sh
 # The include rules of docs/ARCHITECTURE.md ("Layers: who may include whom"), checked on the sources: every
-# #include "folder/..." in a folder must name one of the folders that folder may use. Includes without a folder
-# (a file's own neighbours, generated shader headers) are not layering and are not looked at.
+# #include "folder/..." in a folder must name one of the folders that folder may use. The engine's headers include
+# relative to themselves ("../core/mesh.h"; scripts/check-header-includes.sh says why): such an include is read as
+# the folder it reaches ("core/mesh.h"). Includes without a folder (a file's own neighbours, generated shader
+# headers) are not layering and are not looked at.
 # Usage: scripts/check-layering.sh [repository root]   (ctest runs it as "layering"); exit 1 on a violation.
 root=${1:-$(dirname "$0")/..}
 cd "$root" || exit 2
@@ -18,6 +20,16 @@ rule() {
       inc = $0
       sub(/^[^"]*"/, "", inc)
       sub(/".*$/, "", inc)
+      if (inc ~ /^\.\.\//) {  # relative to the file: resolved against its folder under src/engine
+        d = part[1]
+        sub(/\/[^\/]*$/, "", d)
+        sub(/^src\/engine\/?/, "", d)
+        while (inc ~ /^\.\.\//) {
+          sub(/^\.\.\//, "", inc)
+          if (d ~ /\//) sub(/\/[^\/]*$/, "", d); else d = ""
+        }
+        if (d != "") inc = d "/" inc
+      }
       n = split(allowed, a, " ")
       for (i = 1; i <= n; ++i) if (index(inc, a[i]) == 1) next
       printf "%s:%s: includes \"%s\"; %s may include only from: %s\n", part[1], part[2], inc, folder, allowed

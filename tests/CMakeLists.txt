@@ -27,3 +27,6 @@ set_tests_properties(install_and_example PROPERTIES TIMEOUT 180)
 
 # The include rules between the source folders (docs/ARCHITECTURE.md, Layers): a grep, no build needed.
 add_test(NAME layering COMMAND sh ${PROJECT_SOURCE_DIR}/scripts/check-layering.sh ${PROJECT_SOURCE_DIR})
+# The installed headers find each other without an include directory of their own: every include in an engine
+# header is relative to that header (scripts/check-header-includes.sh). A grep too.
+add_test(NAME header_includes COMMAND sh ${PROJECT_SOURCE_DIR}/scripts/check-header-includes.sh ${PROJECT_SOURCE_DIR})

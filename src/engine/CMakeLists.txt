@@ -8,9 +8,11 @@
 file(GLOB_RECURSE GDMR_ENGINE_SOURCES CONFIGURE_DEPENDS
   core/*.cpp io/*.cpp triangulate/*.cpp refine/*.cpp check/*.cpp backends/cpu/*.cpp)
 add_library(gdmr_engine STATIC ${GDMR_ENGINE_SOURCES})
-# Installed, the headers keep this layout under include/gdmr (cmake/Install.cmake): "core/mesh.h" resolves both ways.
+# In the tree every source includes "core/mesh.h" through this folder. Installed, the headers keep this layout
+# under include/gdmr (cmake/Install.cmake) and consumers get include/ alone: they write <gdmr/gdmr.h>, no generic
+# "core/..." name reaches their include path, and the headers find each other by relative includes.
 target_include_directories(gdmr_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gdmr>)
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # zlib: the compressed PNG and the binary VTU (io/svg_writer.cpp, io/vtu_writer.cpp).
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)

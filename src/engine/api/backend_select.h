@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "refine/backend.h"
+#include "../refine/backend.h"
 
 namespace gdmr {
 

@@ -6,7 +6,7 @@
 #include <span>
 #include <string>
 
-#include "core/pslg.h"
+#include "../core/pslg.h"
 
 namespace gdmr {
 

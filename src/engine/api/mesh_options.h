@@ -5,9 +5,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "api/backend_select.h"
-#include "core/refine_options.h"
-#include "triangulate/initial_triangulation.h"
+#include "backend_select.h"
+#include "../core/refine_options.h"
+#include "../triangulate/initial_triangulation.h"
 
 namespace gdmr {
 

@@ -17,14 +17,14 @@
 #include <string>
 #include <vector>
 
-#include "api/mesh_arrays.h"
-#include "api/mesh_options.h"
-#include "api/pipeline.h"
-#include "check/checker.h"
-#include "check/quality_stats.h"
-#include "core/mesh.h"
-#include "core/pslg.h"
-#include "refine/driver.h"
+#include "mesh_arrays.h"
+#include "mesh_options.h"
+#include "pipeline.h"
+#include "../check/checker.h"
+#include "../check/quality_stats.h"
+#include "../core/mesh.h"
+#include "../core/pslg.h"
+#include "../refine/driver.h"
 
 namespace gdmr {
 

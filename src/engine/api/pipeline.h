@@ -19,13 +19,13 @@
 #include <string>
 #include <vector>
 
-#include "api/mesh_options.h"
-#include "check/checker.h"
-#include "core/mesh.h"
-#include "core/pslg.h"
-#include "refine/driver.h"
-#include "triangulate/existing_mesh.h"
-#include "triangulate/initial_triangulation.h"
+#include "mesh_options.h"
+#include "../check/checker.h"
+#include "../core/mesh.h"
+#include "../core/pslg.h"
+#include "../refine/driver.h"
+#include "../triangulate/existing_mesh.h"
+#include "../triangulate/initial_triangulation.h"
 
 namespace gdmr {
 

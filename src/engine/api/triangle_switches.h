@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "api/mesh_options.h"
+#include "mesh_options.h"
 
 namespace gdmr {
 

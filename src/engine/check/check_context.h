@@ -9,10 +9,10 @@
 #include <utility>
 #include <vector>
 
-#include "check/checker.h"
-#include "check/parallel_chunks.h"
-#include "core/geometry.h"
-#include "core/predicates.h"  // kEps
+#include "checker.h"
+#include "parallel_chunks.h"
+#include "../core/geometry.h"
+#include "../core/predicates.h"  // kEps
 
 namespace gdmr::checks {
 

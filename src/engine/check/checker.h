@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/mesh.h"
-#include "core/pslg.h"
+#include "../core/mesh.h"
+#include "../core/pslg.h"
 
 namespace gdmr {
 

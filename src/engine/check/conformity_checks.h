@@ -1,7 +1,7 @@
 // The checker's conformity checks against the input PSLG (CheckOptions::pslg): every input segment in the mesh's
 // segment table, every table segment covered by one chain of marked edges, and no triangle in a hole.
 #pragma once
-#include "check/check_context.h"
+#include "check_context.h"
 
 namespace gdmr::checks {
 

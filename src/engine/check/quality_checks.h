@@ -7,7 +7,7 @@
 #include <limits>
 #include <vector>
 
-#include "check/check_context.h"
+#include "check_context.h"
 
 namespace gdmr::checks {
 

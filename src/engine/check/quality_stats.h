@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "core/mesh.h"
+#include "../core/mesh.h"
 
 namespace gdmr {
 

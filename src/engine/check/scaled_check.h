@@ -6,8 +6,8 @@
 #pragma once
 #include <optional>
 
-#include "check/checker.h"
-#include "check/quality_stats.h"
+#include "checker.h"
+#include "quality_stats.h"
 
 namespace gdmr {
 

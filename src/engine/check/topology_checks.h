@@ -2,8 +2,8 @@
 // symmetry, segment marks on both sides of an edge and on the vertices they name, and the Delaunay property of the
 // edges (exact incircle).
 #pragma once
-#include "check/check_context.h"
-#include "check/quality_checks.h"
+#include "check_context.h"
+#include "quality_checks.h"
 
 namespace gdmr::checks {
 

@@ -1,7 +1,7 @@
 // Builds triangle adjacency (tri_n) from the vertex lists alone. Used by the triangulator after it exports a
 // mesh, by readers of .ele files and by tests that build meshes by hand.
 #pragma once
-#include "core/mesh.h"
+#include "mesh.h"
 
 namespace gdmr {
 

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/pslg.h"
+#include "pslg.h"
 
 namespace gdmr {
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/pslg.h"
-#include "core/rules_math.h"  // dist2, circumcenter, steiner_point, tri_shape, ...: shared with GLSL and CUDA
+#include "pslg.h"
+#include "rules_math.h"  // dist2, circumcenter, steiner_point, tri_shape, ...: shared with GLSL and CUDA
 
 namespace gdmr {
 

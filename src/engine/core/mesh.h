@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/layout.h"
-#include "core/pslg.h"
+#include "layout.h"
+#include "pslg.h"
 
 namespace gdmr {
 

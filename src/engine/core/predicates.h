@@ -5,7 +5,7 @@
 #pragma once
 #include <cmath>
 
-#include "core/pslg.h"
+#include "pslg.h"
 
 namespace gdmr {
 

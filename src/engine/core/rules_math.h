@@ -32,7 +32,7 @@
 #define GDMR_REAL2 double2
 #define GDMR_MAKE2(x, y) make_double2(x, y)
 #else
-#include "core/pslg.h"
+#include "pslg.h"
 #define GDMR_FN inline
 #define GDMR_REAL2 ::gdmr::Vec2
 #define GDMR_MAKE2(x, y) ::gdmr::Vec2{x, y}

@@ -4,7 +4,7 @@
 #pragma once
 #include <vector>
 
-#include "core/mesh.h"
+#include "mesh.h"
 
 namespace gdmr {
 

@@ -19,8 +19,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/mesh.h"
-#include "core/pslg.h"
+#include "../core/mesh.h"
+#include "../core/pslg.h"
 
 namespace gdmr {
 

@@ -4,8 +4,8 @@
 #pragma once
 #include <string>
 
-#include "core/mesh.h"
-#include "io/second_order.h"
+#include "../core/mesh.h"
+#include "second_order.h"
 
 namespace gdmr {
 

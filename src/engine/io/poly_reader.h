@@ -14,7 +14,7 @@
 #pragma once
 #include <string>
 
-#include "core/pslg.h"
+#include "../core/pslg.h"
 
 namespace gdmr {
 

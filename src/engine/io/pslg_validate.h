@@ -28,7 +28,7 @@
 #include <string>
 #include <vector>
 
-#include "core/pslg.h"
+#include "../core/pslg.h"
 
 namespace gdmr {
 

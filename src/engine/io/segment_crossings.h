@@ -4,7 +4,7 @@
 #pragma once
 #include <cstdint>
 
-#include "core/pslg.h"
+#include "../core/pslg.h"
 
 namespace gdmr {
 

@@ -7,8 +7,8 @@
 #include <span>
 #include <vector>
 
-#include "core/predicates.h"
-#include "core/pslg.h"
+#include "../core/predicates.h"
+#include "../core/pslg.h"
 
 namespace gdmr {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "core/mesh.h"
-#include "core/sizing_spec.h"
+#include "../core/mesh.h"
+#include "../core/sizing_spec.h"
 
 namespace gdmr {
 

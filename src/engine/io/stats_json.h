@@ -3,9 +3,9 @@
 #pragma once
 #include <string>
 
-#include "core/mesh.h"
-#include "core/refine_options.h"
-#include "core/refine_report.h"
+#include "../core/mesh.h"
+#include "../core/refine_options.h"
+#include "../core/refine_report.h"
 
 namespace gdmr {
 

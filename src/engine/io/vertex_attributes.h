@@ -13,8 +13,8 @@
 #pragma once
 #include <vector>
 
-#include "core/mesh.h"
-#include "core/pslg.h"
+#include "../core/mesh.h"
+#include "../core/pslg.h"
 
 namespace gdmr {
 

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "core/mesh.h"
-#include "core/pslg.h"
-#include "io/second_order.h"
+#include "../core/mesh.h"
+#include "../core/pslg.h"
+#include "second_order.h"
 
 namespace gdmr {
 

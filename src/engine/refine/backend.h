@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "core/mesh.h"
-#include "core/refine_options.h"
-#include "core/refine_report.h"
-#include "refine/candidates.h"
+#include "../core/mesh.h"
+#include "../core/refine_options.h"
+#include "../core/refine_report.h"
+#include "candidates.h"
 
 namespace gdmr {
 

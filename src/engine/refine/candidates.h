@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/layout.h"
-#include "core/pslg.h"
+#include "../core/layout.h"
+#include "../core/pslg.h"
 
 namespace gdmr {
 

@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "core/refine_report.h"
-#include "refine/backend.h"
-#include "refine/convergence_watch.h"
-#include "refine/mis.h"
-#include "refine/scaled_frame.h"
+#include "../core/refine_report.h"
+#include "backend.h"
+#include "convergence_watch.h"
+#include "mis.h"
+#include "scaled_frame.h"
 
 namespace gdmr {
 

@@ -23,13 +23,13 @@
 #include <sys/mman.h>
 #endif
 
-#include "core/error.h"
-#include "core/layout.h"
-#include "refine/backend.h"
-#include "refine/candidates.h"
-#include "core/refine_options.h"
-#include "refine/rule_params.h"
-#include "refine/sizing_field.h"
+#include "../core/error.h"
+#include "../core/layout.h"
+#include "backend.h"
+#include "candidates.h"
+#include "../core/refine_options.h"
+#include "rule_params.h"
+#include "sizing_field.h"
 
 namespace gdmr {
 
@@ -188,5 +188,5 @@ void append_candidates(CandidateSet& out, const GpuCounters& c, Download&& downl
 }  // namespace gdmr
 
 // The resident loop's host side and the transfers, in their own files.
-#include "refine/gpu_resident_host.h"
-#include "refine/gpu_transfer.h"
+#include "gpu_resident_host.h"
+#include "gpu_transfer.h"

@@ -1,7 +1,7 @@
 // The GPU-resident loop, host side, shared by the Vulkan and CUDA hosts: the state block, the plan of an
 // iteration, capacities per batch and the batch loop (part of refine/gpu_host.h, which includes it).
 #pragma once
-#include "refine/gpu_host.h"
+#include "gpu_host.h"
 
 namespace gdmr {
 

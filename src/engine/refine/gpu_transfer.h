@@ -1,7 +1,7 @@
 // Buffer growth and the mesh's upload and fetch at bus speed, shared by the Vulkan and CUDA hosts (part of
 // refine/gpu_host.h, which includes it).
 #pragma once
-#include "refine/gpu_host.h"
+#include "gpu_host.h"
 
 namespace gdmr {
 

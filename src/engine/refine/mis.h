@@ -6,7 +6,7 @@
 #include <cstring>
 #include <vector>
 
-#include "refine/candidates.h"
+#include "candidates.h"
 
 namespace gdmr {
 

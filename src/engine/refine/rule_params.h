@@ -4,7 +4,7 @@
 #pragma once
 #include <cmath>
 
-#include "core/refine_options.h"
+#include "../core/refine_options.h"
 
 namespace gdmr {
 

@@ -18,9 +18,9 @@
 #pragma once
 #include <vector>
 
-#include "core/mesh.h"
-#include "core/pslg.h"
-#include "core/refine_options.h"
+#include "../core/mesh.h"
+#include "../core/pslg.h"
+#include "../core/refine_options.h"
 
 namespace gdmr {
 

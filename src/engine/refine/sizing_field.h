@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "core/layout.h"
-#include "core/mesh.h"
-#include "core/sizing_spec.h"
+#include "../core/layout.h"
+#include "../core/mesh.h"
+#include "../core/sizing_spec.h"
 
 namespace gdmr {
 

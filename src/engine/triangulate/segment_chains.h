@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/pslg.h"
+#include "../core/pslg.h"
 
 namespace gdmr {
 

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/mesh.h"
+#include "../../core/mesh.h"
 
 namespace gdmr {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "refine/backend.h"
-#include "refine/pass_profile.h"
+#include "../../refine/backend.h"
+#include "../../refine/pass_profile.h"
 
 namespace gdmr {
 

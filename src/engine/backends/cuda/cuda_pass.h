@@ -13,7 +13,7 @@
 
 #include <cuda_runtime_api.h>
 
-#include "core/layout.h"
+#include "../../core/layout.h"
 
 namespace gdmr::cuda {
 

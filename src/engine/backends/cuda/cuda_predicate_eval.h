@@ -3,7 +3,7 @@
 #pragma once
 #include <vector>
 
-#include "core/pslg.h"
+#include "../../core/pslg.h"
 
 namespace gdmr {
 

@@ -7,7 +7,7 @@
 
 #include <cuda_runtime_api.h>
 
-#include "backends/cuda/cuda_backend.h"
+#include "cuda_backend.h"
 
 namespace gdmr {
 

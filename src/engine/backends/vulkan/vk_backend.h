@@ -8,9 +8,9 @@
 
 #include <vulkan/vulkan.h>
 
-#include "backends/vulkan/vk_pipeline.h"
-#include "refine/backend.h"
-#include "refine/pass_profile.h"
+#include "vk_pipeline.h"
+#include "../../refine/backend.h"
+#include "../../refine/pass_profile.h"
 
 namespace gdmr {
 

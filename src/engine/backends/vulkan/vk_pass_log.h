@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "backends/vulkan/vk_check.h"
-#include "backends/vulkan/vk_context.h"
-#include "backends/vulkan/vk_pipeline.h"
-#include "refine/pass_profile.h"
+#include "vk_check.h"
+#include "vk_context.h"
+#include "vk_pipeline.h"
+#include "../../refine/pass_profile.h"
 
 namespace gdmr {
 

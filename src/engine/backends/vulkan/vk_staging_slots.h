@@ -4,10 +4,10 @@
 #include <memory>
 #include <vector>
 
-#include "backends/vulkan/vk_buffer.h"
-#include "backends/vulkan/vk_context.h"
-#include "backends/vulkan/vk_pipeline.h"
-#include "refine/gpu_transfer.h"
+#include "vk_buffer.h"
+#include "vk_context.h"
+#include "vk_pipeline.h"
+#include "../../refine/gpu_transfer.h"
 
 namespace gdmr {
 
