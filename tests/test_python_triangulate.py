@@ -1,5 +1,6 @@
 """gdmr.triangulate, the `triangle` package's entry point (src/python/triangulate.cpp): its keys, shapes and
-dtypes, Triangle's switches and marker rules, interpolated vertex attributes, -o2, and Ctrl-C. Run by ctest
+dtypes, Triangle's switches and marker rules, interpolated vertex attributes, -o2, refining a mesh (r, with
+per-triangle bounds), and Ctrl-C. Run by ctest
 (python_triangulate) with PYTHONPATH at the built module; python3 -m unittest test_python_triangulate by hand."""
 
 import os
@@ -32,6 +33,25 @@ def domain():
 def areas(v, t):
     a, b, c = (v[t[:, i]] for i in range(3))
     return 0.5 * ((b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0]))
+
+
+def min_angle_deg(v, t):
+    p = [v[t[:, i]] for i in range(3)]
+    worst = np.full(len(t), 180.0)
+    for i in range(3):
+        a, b = p[(i + 1) % 3] - p[i], p[(i + 2) % 3] - p[i]
+        cos = (a * b).sum(1) / np.sqrt((a * a).sum(1) * (b * b).sum(1))
+        worst = np.minimum(worst, np.degrees(np.arccos(np.clip(cos, -1, 1))))
+    return worst.min()
+
+
+def inside(v, tri, points, eps=1e-9):
+    """Which of `points` lie in the triangle with corners v[tri] (its edges included), by barycentric coordinates."""
+    a, b, c = v[tri[0]], v[tri[1]], v[tri[2]]
+    den = (b[1] - c[1]) * (a[0] - c[0]) + (c[0] - b[0]) * (a[1] - c[1])
+    l1 = ((b[1] - c[1]) * (points[:, 0] - c[0]) + (c[0] - b[0]) * (points[:, 1] - c[1])) / den
+    l2 = ((c[1] - a[1]) * (points[:, 0] - c[0]) + (a[0] - c[0]) * (points[:, 1] - c[1])) / den
+    return (l1 >= -eps) & (l2 >= -eps) & (1 - l1 - l2 >= -eps)
 
 
 class Triangulate(unittest.TestCase):
@@ -95,8 +115,8 @@ class Triangulate(unittest.TestCase):
     def test_unsupported_switches_and_keys(self):
         with self.assertRaisesRegex(gdmr.OptionError, "not supported"):
             gdmr.triangulate(domain(), "pu")
-        with self.assertRaisesRegex(gdmr.OptionError, "-r|r:"):
-            gdmr.triangulate(domain(), "pr")
+        with self.assertRaisesRegex(KeyError, "triangles"):
+            gdmr.triangulate(domain(), "pr")  # r refines a mesh: the input must have one
         with self.assertRaises(KeyError):
             gdmr.triangulate({"vertices": V, "segmnts": S}, "p")
 
@@ -119,6 +139,75 @@ class Triangulate(unittest.TestCase):
             gdmr.triangulate(tri, "pq30a0.00002")  # tens of seconds of refinement on the cpu backend
         timer.join()
         self.assertLess(time.monotonic() - start, 15)
+
+
+class RefineMesh(unittest.TestCase):
+    """r: a mesh from a first call refined further, as the `triangle` package does (Triangle's -r)."""
+
+    def setUp(self):
+        self.first = gdmr.triangulate(domain(), "pq30a0.01")
+
+    def test_per_triangle_bounds_hold_in_the_triangles_they_bound(self):
+        v, t = self.first["vertices"], self.first["triangles"]
+        m = len(t)
+        # Tight, unbounded (<= 0, as in an .area file) and loose, in turn; every input triangle its own attribute,
+        # so the output says which input triangle each refined one descends from.
+        bounds = np.array([0.0008, 0.0, 0.003])[np.arange(m) % 3]
+        bounds[1::6] = -1
+        d = dict(self.first, triangle_max_area=bounds, triangle_attributes=np.arange(m, dtype=float))
+        r = gdmr.triangulate(d, "pq30ra")
+        rv, rt = r["vertices"], r["triangles"]
+        origin = r["triangle_attributes"][:, 0].astype(int)
+        self.assertGreater(len(rt), 2 * m)
+        ra = areas(rv, rt)
+        self.assertTrue((ra > 0).all())
+        self.assertAlmostEqual(ra.sum(), 1 - 0.04, places=12)  # the same domain, not a triangle more or less
+        self.assertGreaterEqual(min_angle_deg(rv, rt), 30 - 1e-9)
+        np.testing.assert_array_equal(rv[:len(v)], v)  # the input vertices come first, in order
+        np.testing.assert_allclose(r["vertex_attributes"], field(rv), rtol=0, atol=1e-12)
+        # Each refined triangle keeps to the bound of the input triangle it descends from.
+        bound = bounds[origin]
+        self.assertTrue((ra[bound > 0] <= bound[bound > 0] * (1 + 1e-12)).all())
+        # Where that input triangle lies: every refined triangle inside a bounded input triangle that descends from
+        # it meets the bound. (Flips across the input's unsegmented edges hand triangles on to a neighbour's bound,
+        # as they hand on attributes: docs/CLI.md, "Refining an existing mesh".)
+        tested = 0
+        for i in np.flatnonzero(bounds > 0):
+            within = inside(v, t[i], rv[rt[:, 0]]) & inside(v, t[i], rv[rt[:, 1]]) & inside(v, t[i], rv[rt[:, 2]])
+            within &= origin == i
+            tested += within.sum()
+            self.assertLessEqual(ra[within].max(initial=0), bounds[i] * (1 + 1e-12), f"input triangle {i}")
+        self.assertGreater(tested, len(rt) // 10)
+        # The bounds are each triangle's own, not the tightest for all: elsewhere triangles stay larger.
+        self.assertGreater(ra[bound != 0.0008].max(), 1.5 * 0.0008)
+
+    def test_a_global_bound_and_carried_attributes(self):
+        m = len(self.first["triangles"])
+        marks = (np.arange(m) % 2 + 1).astype(float)
+        r = gdmr.triangulate(dict(self.first, triangle_attributes=marks), "pra0.002")
+        ra = areas(r["vertices"], r["triangles"])
+        self.assertLessEqual(ra.max(), 0.002 * (1 + 1e-12))
+        self.assertAlmostEqual(ra.sum(), 1 - 0.04, places=12)
+        self.assertEqual(r["triangle_attributes"].shape, (len(r["triangles"]), 1))  # carried on without A
+        self.assertEqual(set(r["triangle_attributes"][:, 0]), {1.0, 2.0})
+        self.assertIn("segments", r)
+
+    def test_bad_lengths_and_ids_raise_value_error(self):
+        m = len(self.first["triangles"])
+        with self.assertRaisesRegex(ValueError, f"triangle_max_area has {m - 1} entries for {m} triangles"):
+            gdmr.triangulate(dict(self.first, triangle_max_area=np.ones(m - 1)), "pra")
+        with self.assertRaisesRegex(ValueError, f"triangle_attributes has {m + 1} entries for {m} triangles"):
+            gdmr.triangulate(dict(self.first, triangle_attributes=np.ones(m + 1)), "pr")
+        bad = self.first["triangles"].copy()
+        bad[3, 2] = len(self.first["vertices"])
+        with self.assertRaisesRegex(ValueError, "triangle 3 has vertex .*, which is no vertex id"):
+            gdmr.triangulate(dict(self.first, triangles=bad), "pr")
+        with self.assertRaisesRegex(ValueError, r"must be an \(m, 3\) array"):
+            gdmr.triangulate(dict(self.first, triangles=self.first["triangles"][:, :2]), "pr")
+        with self.assertRaisesRegex(ValueError, "triangle_max_area"):
+            gdmr.triangulate(dict(self.first), "pra")  # a bare a with r needs the bounds
+        with self.assertRaisesRegex(ValueError, "is not an edge of the mesh"):
+            gdmr.triangulate(dict(self.first, segments=[[0, 2]], segment_markers=None), "pr")
 
 
 if __name__ == "__main__":

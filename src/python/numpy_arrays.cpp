@@ -46,38 +46,74 @@ std::vector<T> table(const py::object& o, const char* name, py::ssize_t min_cols
   return std::vector<T>(c.data(), c.data() + c.size());
 }
 
+// The PSLG's arrays as owned vectors, and the PslgArrays view of them that api/input.h takes.
+struct PslgVectors {
+  std::vector<double> v, h, r, va;
+  std::vector<int64_t> s;
+  std::vector<int> sm, vm;
+  py::ssize_t na = 0;
+
+  PslgArrays arrays() const {
+    PslgArrays a;
+    a.vertices = v;
+    a.segments = s;
+    a.holes = h;
+    a.regions = r;
+    a.segment_markers = sm;
+    a.vertex_markers = vm;
+    a.vertex_attributes = va;
+    a.num_vertex_attributes = va.empty() ? 0 : static_cast<int>(na);
+    return a;
+  }
+};
+
+PslgVectors pslg_vectors(const py::object& vertices, const py::object& segments, const py::object& holes,
+                         const py::object& regions, const py::object& segment_markers,
+                         const py::object& vertex_markers, const py::object& vertex_attributes) {
+  PslgVectors p;
+  p.v = table<double>(vertices, "vertices", 2, 2, "an (n, 2) array of x, y");
+  p.s = table<int64_t>(segments, "segments", 2, 2, "an (s, 2) array of vertex ids");
+  p.h = table<double>(holes, "holes", 2, 2, "an (h, 2) array of x, y");
+  py::ssize_t region_cols = 4;
+  p.r = table<double>(regions, "regions", 3, 4,
+                      "a (k, 4) array of x, y, attribute, max_area, or (k, 3) without max_area", &region_cols);
+  if (region_cols == 3) {  // no area column: no area bound in any region
+    std::vector<double> r4;
+    for (size_t i = 0; i + 2 < p.r.size(); i += 3) r4.insert(r4.end(), {p.r[i], p.r[i + 1], p.r[i + 2], -1.0});
+    p.r = std::move(r4);
+  }
+  p.sm = table<int>(segment_markers, "segment_markers", 0, 0, "a vector, one per segment");
+  p.vm = table<int>(vertex_markers, "vertex_markers", 0, 0, "a vector, one per vertex");
+  p.va = table<double>(vertex_attributes, "vertex_attributes", 1, 1 << 20, "an (n, k) array, k attributes per vertex",
+                       &p.na);
+  return p;
+}
+
 }  // namespace
 
 Pslg pslg_from_python(const py::object& vertices, const py::object& segments, const py::object& holes,
                       const py::object& regions, const py::object& segment_markers, const py::object& vertex_markers,
                       const py::object& vertex_attributes) {
-  const std::vector<double> v = table<double>(vertices, "vertices", 2, 2, "an (n, 2) array of x, y");
-  const std::vector<int64_t> s = table<int64_t>(segments, "segments", 2, 2, "an (s, 2) array of vertex ids");
-  const std::vector<double> h = table<double>(holes, "holes", 2, 2, "an (h, 2) array of x, y");
-  py::ssize_t region_cols = 4;
-  std::vector<double> r = table<double>(regions, "regions", 3, 4,
-                                        "a (k, 4) array of x, y, attribute, max_area, or (k, 3) without max_area",
-                                        &region_cols);
-  if (region_cols == 3) {  // no area column: no area bound in any region
-    std::vector<double> r4;
-    for (size_t i = 0; i + 2 < r.size(); i += 3) r4.insert(r4.end(), {r[i], r[i + 1], r[i + 2], -1.0});
-    r = std::move(r4);
-  }
-  const std::vector<int> sm = table<int>(segment_markers, "segment_markers", 0, 0, "a vector, one per segment");
-  const std::vector<int> vm = table<int>(vertex_markers, "vertex_markers", 0, 0, "a vector, one per vertex");
-  py::ssize_t na = 0;
-  const std::vector<double> va = table<double>(vertex_attributes, "vertex_attributes", 1, 1 << 20,
-                                               "an (n, k) array, k attributes per vertex", &na);
-  PslgArrays a;
-  a.vertices = v;
-  a.segments = s;
-  a.holes = h;
-  a.regions = r;
-  a.segment_markers = sm;
-  a.vertex_markers = vm;
-  a.vertex_attributes = va;
-  a.num_vertex_attributes = va.empty() ? 0 : static_cast<int>(na);
-  return pslg_from_arrays(a);
+  return pslg_from_arrays(
+      pslg_vectors(vertices, segments, holes, regions, segment_markers, vertex_markers, vertex_attributes).arrays());
+}
+
+MeshSource existing_mesh_from_python(const py::object& vertices, const py::object& segments, const py::object& holes,
+                                     const py::object& segment_markers, const py::object& vertex_markers,
+                                     const py::object& vertex_attributes, const py::object& triangles,
+                                     const py::object& triangle_attributes, const py::object& triangle_max_area) {
+  const PslgVectors p =
+      pslg_vectors(vertices, segments, holes, py::none(), segment_markers, vertex_markers, vertex_attributes);
+  const std::vector<int64_t> t = table<int64_t>(triangles, "triangles", 3, 3, "an (m, 3) array of vertex ids");
+  const char* per_triangle = "a vector, one per triangle";
+  const std::vector<double> ta = table<double>(triangle_attributes, "triangle_attributes", 0, 0, per_triangle);
+  const std::vector<double> area = table<double>(triangle_max_area, "triangle_max_area", 0, 0, per_triangle);
+  ExistingMeshArrays a;
+  a.pslg = p.arrays();
+  a.triangles = t;
+  a.triangle_attributes = ta;
+  a.triangle_max_area = area;
+  return MeshSource::from_existing_mesh(existing_mesh_from_arrays(a));
 }
 
 py::dict pslg_to_python(const Pslg& p) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "api/mesh_arrays.h"
+#include "api/pipeline.h"
 #include "core/pslg.h"
 
 namespace gdmr::python {
@@ -21,6 +22,16 @@ namespace py = pybind11;
 Pslg pslg_from_python(const py::object& vertices, const py::object& segments, const py::object& holes,
                       const py::object& regions, const py::object& segment_markers, const py::object& vertex_markers,
                       const py::object& vertex_attributes = py::none());
+
+// An existing mesh to refine (gdmr.triangulate(d, 'r')): the arrays above (regions aside, which -r ignores) plus
+// triangles (m, 3) of vertex ids, triangle_attributes (m,) and triangle_max_area (m,) (<= 0: no bound), any of
+// the last two None, as a Mesher's source. A wrong shape or dtype, a length or an id that does not fit raises
+// gdmr.InputError.
+MeshSource existing_mesh_from_python(const py::object& vertices, const py::object& segments,
+                                     const py::object& holes, const py::object& segment_markers,
+                                     const py::object& vertex_markers, const py::object& vertex_attributes,
+                                     const py::object& triangles, const py::object& triangle_attributes,
+                                     const py::object& triangle_max_area);
 
 // A Pslg's items as numpy arrays (dict keys as the arguments above), for gdmr.Input's properties.
 py::dict pslg_to_python(const Pslg& p);

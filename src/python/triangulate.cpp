@@ -20,9 +20,9 @@ namespace gdmr::python {
 namespace {
 
 // The keys of the `triangle` package's dicts. Output-only ones are accepted in the input (scripts pass a result
-// back in) and ignored, as that package does without -r.
+// back in) and ignored, as that package does; triangles and triangle_attributes are the mesh to refine with r.
 const std::set<std::string> kInputKeys = {"vertices", "vertex_markers", "vertex_attributes", "segments",
-                                          "segment_markers", "holes", "regions"};
+                                          "segment_markers", "holes", "regions", "triangle_max_area"};
 const std::set<std::string> kOutputKeys = {"triangles", "triangle_attributes", "neighbors", "edges", "edge_markers"};
 
 py::object item(const py::dict& d, const char* key) {
@@ -44,28 +44,50 @@ py::array_t<T> column(std::vector<T>&& v) {
 py::dict triangulate(const py::dict& tri, const std::string& opts) {
   TriangleSwitches sw;
   parse_triangle_switches(opts, opts, sw);
-  if (sw.refine_mesh)
-    throw OptionError("r: refining a mesh given as arrays is not supported by gdmr.triangulate; the gdmr program's "
-                      "-r refines .node/.ele files");
+  const bool r = sw.refine_mesh;
+  if (r) sw.convex_hull = false;  // as the gdmr program's -rc notes: the mesh's own boundary is kept
   for (const auto& [k, _] : tri) {
     const std::string key = py::str(k);
-    if (key == "triangle_max_area")
-      throw OptionError("triangle_max_area: per-triangle area bounds belong to -r, which gdmr.triangulate does not do");
+    if (key == "triangle_max_area" && !r)
+      throw OptionError("triangle_max_area: per-triangle area bounds are for refining the mesh in 'triangles': "
+                        "add r (and a without a number) to the switches");
     if (!kInputKeys.count(key) && !kOutputKeys.count(key))
       throw py::key_error("gdmr.triangulate: unknown key '" + key + "' (the triangle package's keys: vertices, "
-                          "vertex_markers, vertex_attributes, segments, segment_markers, holes, regions)");
+                          "vertex_markers, vertex_attributes, segments, segment_markers, holes, regions; with r "
+                          "also triangles, triangle_attributes, triangle_max_area)");
   }
   if (!tri.contains("vertices")) throw py::key_error("gdmr.triangulate: the input needs 'vertices'");
-  // Without -p Triangle triangulates the vertices alone, as for a .node file.
+  if (r && !tri.contains("triangles"))
+    throw py::key_error("gdmr.triangulate: r refines the mesh in 'triangles', which the input lacks");
+  // Triangle reads the per-triangle bounds (its .area file) only for r with a bare a, and ignores them otherwise.
+  const bool per_triangle = r && sw.regional_areas;
+  if (per_triangle && item(tri, "triangle_max_area").is_none())
+    throw OptionError("a without a number: with r it bounds each triangle by 'triangle_max_area', which the input "
+                      "lacks (a<area> bounds them all alike)");
+  // Without -p Triangle triangulates the vertices alone, as for a .node file; with r the mesh's boundary edges
+  // alone are its segments.
   const bool p = sw.pslg;
-  Pslg input = pslg_from_python(item(tri, "vertices"), p ? item(tri, "segments") : py::none(),
-                                p && !sw.ignore_holes ? item(tri, "holes") : py::none(),
-                                p ? item(tri, "regions") : py::none(), p ? flat(item(tri, "segment_markers")) : py::none(),
-                                flat(item(tri, "vertex_markers")), item(tri, "vertex_attributes"));
+  const py::object segments = p ? item(tri, "segments") : py::none();
+  const py::object holes = p && !sw.ignore_holes ? item(tri, "holes") : py::none();
+  const py::object segment_markers = p ? flat(item(tri, "segment_markers")) : py::none();
+  MeshSource source;
+  bool carries_triangle_attributes = sw.region_attributes && p;
+  if (r) {
+    source = existing_mesh_from_python(item(tri, "vertices"), segments, holes, segment_markers,
+                                       flat(item(tri, "vertex_markers")), item(tri, "vertex_attributes"),
+                                       item(tri, "triangles"), flat(item(tri, "triangle_attributes")),
+                                       per_triangle ? flat(item(tri, "triangle_max_area")) : py::none());
+    // As the gdmr program's -r writes the .ele's attributes on: the refined triangles carry the input's.
+    carries_triangle_attributes = source.existing_parts->info.num_triangle_attrs > 0;
+  } else {
+    source = MeshSource::from_pslg(pslg_from_python(item(tri, "vertices"), segments, holes,
+                                                    p ? item(tri, "regions") : py::none(), segment_markers,
+                                                    flat(item(tri, "vertex_markers")), item(tri, "vertex_attributes")));
+  }
   MeshOptions opt = mesh_options(sw);
   Mesher m = [&] {
     py::gil_scoped_release nogil;
-    return Mesher(std::move(input), opt);
+    return Mesher(std::move(source), opt);
   }();
   if (opt.refines()) run_interruptible(m, [](const IterationStats&) { return true; });
   const Mesh& mesh = m.mesh();
@@ -114,7 +136,7 @@ py::dict triangulate(const py::dict& tri, const std::string& opts) {
   if (!sw.no_boundary_markers) out["vertex_markers"] = column(std::move(vm));
   if (na > 0) out["vertex_attributes"] = to_numpy(std::move(attrs), {n, na});
   out["triangles"] = to_numpy(std::move(tris), {static_cast<py::ssize_t>(nt), per});
-  if (sw.region_attributes && p) out["triangle_attributes"] = column(std::move(a.triangle_attributes));
+  if (carries_triangle_attributes) out["triangle_attributes"] = column(std::move(a.triangle_attributes));
   if (p || sw.convex_hull) {
     std::vector<int32_t> segs;
     for (uint32_t v : a.segments) segs.push_back(id[v]);
@@ -146,15 +168,20 @@ const char* kDoc = R"(triangulate(tri, opts='') -> dict: the `triangle` package'
 
 tri: a dict with 'vertices' (n, 2) and optionally 'vertex_markers' (n, 1), 'vertex_attributes' (n, k),
 'segments' (s, 2), 'segment_markers' (s, 1), 'holes' (h, 2), 'regions' (r, 4: x, y, attribute, max_area).
-opts: Triangle's switch letters without the dash, e.g. 'pq30a0.1': p q[deg] a[area] A c D Y YY S[n] e n j B O o2
-X (i F l z Q V C N E P I are accepted and change nothing here). Not supported: r (and triangle_max_area), u, v, g,
-s, w, W: gdmr.OptionError says so.
+With r, the mesh to refine further: also 'triangles' (m, 3) int, optionally 'triangle_attributes' (m, 1) and
+'triangle_max_area' (m,) (one bound per triangle, <= 0: none, applied by a bare a as Triangle's .area file; a<area>
+bounds every triangle); with p its segments (each an edge of the mesh) are kept, without p the mesh's boundary
+edges are; regions are ignored and holes not carved again, as Triangle does.
+opts: Triangle's switch letters without the dash, e.g. 'pq30a0.1': p r q[deg] a[area] A c D Y YY S[n] e n j B O o2
+X (i F l z Q V C N E P I are accepted and change nothing here). Not supported: u, v, g, s, w, W: gdmr.OptionError
+says so.
 Returns: 'vertices' (n, 2) float64, 'vertex_markers' (n, 1) int32 (Triangle's rules; not with B),
 'vertex_attributes' (n, k) float64 (interpolated at Steiner points), 'triangles' (m, 3) int32 ((m, 6) with o2:
 corners, then the midpoints opposite them), with p: 'segments' (k, 2) int32 and 'segment_markers' (k, 1) int32,
-with A: 'triangle_attributes' (m, 1), with n: 'neighbors' (m, 3) int32 (-1: none), with e: 'edges' (e, 2) int32
-and 'edge_markers' (e, 1) int32; 'holes' and 'regions' are passed through. Indices count from 0. Ctrl-C raises
-KeyboardInterrupt within one refinement iteration.)";
+with A (or r and input triangle_attributes): 'triangle_attributes' (m, 1), with n: 'neighbors' (m, 3) int32
+(-1: none), with e: 'edges' (e, 2) int32 and 'edge_markers' (e, 1) int32; 'holes' and 'regions' are passed
+through. Indices count from 0. Bad arrays (a wrong shape or length, an id that is no vertex) raise
+gdmr.InputError, a ValueError. Ctrl-C raises KeyboardInterrupt within one refinement iteration.)";
 
 }  // namespace
 

@@ -1,12 +1,14 @@
 // The input of the library API: a planar straight-line graph (core/pslg.h) built from flat arrays, or read from
-// Triangle's .poly / .node files. Nothing here checks the geometry; the Mesher validates (and repairs) the PSLG
-// with io/pslg_validate, as the CLI does, so errors carry the CLI's messages.
+// Triangle's .poly / .node files; or an existing mesh to refine further (Triangle's -r) from arrays. Nothing here
+// checks the geometry; the Mesher validates (and repairs) the PSLG with io/pslg_validate, as the CLI does, so
+// errors carry the CLI's messages.
 #pragma once
 #include <cstdint>
 #include <span>
 #include <string>
 
 #include "../core/pslg.h"
+#include "../triangulate/existing_mesh.h"
 
 namespace gdmr {
 
@@ -30,6 +32,25 @@ struct PslgArrays {
 // a vertex id cannot be one (negative or beyond 2^32). Ids beyond the vertex count are left for validation, which
 // names the segment.
 Pslg pslg_from_arrays(const PslgArrays& a);
+
+// An existing mesh to refine (Triangle's -r; the `triangle` package's triangulate(d, 'r')) as flat arrays: what
+// the .node, .ele, .poly and .area files hold.
+struct ExistingMeshArrays {
+  // vertices with their markers and attributes (the .node); segments, segment_markers and holes (the .poly's:
+  // each segment must be an edge of the mesh; without any, the mesh's boundary edges are its segments). Regions
+  // are ignored, as -r ignores them.
+  PslgArrays pslg;
+  std::span<const int64_t> triangles;           // a, b, c per triangle: 0-based vertex ids (the .ele)
+  std::span<const double> triangle_attributes;  // one per triangle, or empty
+  std::span<const double> triangle_max_area;    // one bound per triangle (<= 0: none), or empty: none (the .area)
+};
+
+// Checks the arrays and builds the parts a Mesher refines (MeshSource::from_existing_mesh in api/pipeline.h). Throws
+// InputError("<input>: ...") for a length that does not fit (a triangle count not a multiple of 3, attributes or
+// bounds not one per triangle, everything pslg_from_arrays refuses), a vertex id that is none, a triangle that
+// repeats a vertex, a coordinate or bound that is not a number; the mesh's own faults (inverted triangles, a
+// segment that is no edge) come when it is prepared, with the -r messages.
+ExistingMeshParts existing_mesh_from_arrays(const ExistingMeshArrays& a);
 
 // Reads a .poly, or a .node when the name ends in ".node" (io/poly_reader.h), keeping every item's file and line
 // for error messages. Throws InputError("file:line: problem").

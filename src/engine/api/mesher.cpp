@@ -1,6 +1,7 @@
 #include "api/mesher.h"
 
 #include <cstdio>
+#include <utility>
 
 #include "api/mesh_arrays.h"
 
@@ -16,13 +17,15 @@ std::string num(double v) {
 
 }  // namespace
 
-Mesher::Mesher(Pslg input, const MeshOptions& opt) : p_(std::make_unique<Pipeline>(opt)) {
+Mesher::Mesher(Pslg input, const MeshOptions& opt) : Mesher(MeshSource::from_pslg(std::move(input)), opt) {}
+
+Mesher::Mesher(MeshSource source, const MeshOptions& opt) : p_(std::make_unique<Pipeline>(opt)) {
   // The CLI says this about -q in its own words (api/triangle_switches.cpp); a library call names the field.
   if (opt.min_angle_deg > 34)
     option_warnings_.push_back("min_angle_deg " + num(opt.min_angle_deg) +
                                ": minimum angles above about 34 degrees may keep refinement from ending; "
                                "max_steiner or max_iterations puts a limit on it");
-  p_->read(MeshSource::from_pslg(std::move(input)));
+  p_->read(std::move(source));
   p_->triangulate();
   p_->build_sizing();
   p_->start_refinement();

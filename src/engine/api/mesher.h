@@ -50,6 +50,9 @@ class Mesher {
   // Creates the backend, validates the input (repairing what validate_pslg repairs, with warnings) and builds the
   // initial triangulation. Nothing is refined yet.
   Mesher(Pslg input, const MeshOptions& opt);
+  // The same from any source (api/pipeline.h): a file, or an existing mesh to refine further (Triangle's -r, from
+  // files or from arrays: existing_mesh_from_arrays in api/input.h).
+  Mesher(MeshSource source, const MeshOptions& opt);
   ~Mesher();
   Mesher(Mesher&&) noexcept;
   Mesher& operator=(Mesher&&) noexcept;

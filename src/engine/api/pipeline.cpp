@@ -41,6 +41,13 @@ MeshSource MeshSource::from_existing_mesh(ExistingMeshFiles files) {
   return s;
 }
 
+MeshSource MeshSource::from_existing_mesh(ExistingMeshParts parts) {
+  MeshSource s;
+  s.kind = Kind::kExistingMesh;
+  s.existing_parts = std::move(parts);
+  return s;
+}
+
 Pipeline::Pipeline(const MeshOptions& opt) : opt_(opt) {
   validate_options(opt);
   ropt_ = gdmr::refine_options(opt);
@@ -59,7 +66,8 @@ void Pipeline::read(MeshSource source) {
   from_existing_ = source.kind == MeshSource::Kind::kExistingMesh;
   if (from_existing_) {
     // read_existing_mesh checks the mesh itself; its holes are carved already, so ignore_holes means nothing.
-    existing_ = read_existing_mesh(source.existing);
+    existing_ = source.existing_parts ? prepare_existing_mesh(std::move(*source.existing_parts))
+                                      : read_existing_mesh(source.existing);
     input_ = std::move(existing_.pslg);
     input_warnings_ = std::move(existing_.warnings);
   } else {

@@ -36,11 +36,13 @@ struct MeshSource {
   Pslg pslg;                   // kPslg: already in memory (api/input.h)
   std::string path;            // kFile: a .poly, or a point set (.node) when `node`
   bool node = false;
-  ExistingMeshFiles existing;  // kExistingMesh: -r, a mesh to refine further (triangulate/existing_mesh.h)
+  ExistingMeshFiles existing;  // kExistingMesh: -r, a mesh to refine further (triangulate/existing_mesh.h) ...
+  std::optional<ExistingMeshParts> existing_parts;  // ... or the same already in memory (api/input.h's arrays)
 
   static MeshSource from_pslg(Pslg p);
   static MeshSource from_file(std::string path, bool node);
   static MeshSource from_existing_mesh(ExistingMeshFiles files);
+  static MeshSource from_existing_mesh(ExistingMeshParts parts);
 };
 
 // What the sizing field came out as, for a summary line (the grid itself is the engine's, refine/sizing_field.h).

@@ -15,7 +15,7 @@ Mesh read_triangle_mesh(const std::string& node_path, const std::string& ele_pat
   TriangleMeshFileInfo local;
   TriangleMeshFileInfo& fi = info ? *info : local;
   fi = TriangleMeshFileInfo{};
-  Mesh m;
+  std::vector<Vec2> points;
 
   // ---- .node ----
   TextRecords node(node_path);
@@ -29,7 +29,7 @@ Mesh read_triangle_mesh(const std::string& node_path, const std::string& ele_pat
   if (na < 0 || na > 1000000) node.fail("bad attribute count " + std::to_string(na));
   if (nb != 0 && nb != 1) node.fail("boundary marker count must be 0 or 1, not " + std::to_string(nb));
   fi.num_point_attrs = static_cast<int>(na);
-  m.points.resize(nv);
+  points.resize(nv);
   fi.point_markers.assign(nv, 0);
   fi.point_attrs.assign(nv, {});
   for (long long v = 0; v < nv; ++v) {
@@ -41,14 +41,12 @@ Mesh read_triangle_mesh(const std::string& node_path, const std::string& ele_pat
     }
     if (id != v + fi.first_index)
       node.fail("vertex numbered " + std::to_string(id) + ", expected " + std::to_string(v + fi.first_index));
-    m.points[v] = {node.real(1, "x coordinate"), node.real(2, "y coordinate")};
+    points[v] = {node.real(1, "x coordinate"), node.real(2, "y coordinate")};
     auto& attrs = fi.point_attrs[v];
     attrs.resize(na);
     for (long long j = 0; j < na; ++j) attrs[j] = node.real(3 + j, "vertex attribute");
     if (nb) fi.point_markers[v] = static_cast<int>(node.integer(3 + na, "boundary marker"));
   }
-  m.vert_kind.assign(nv, GDMR_VERT_FREE);
-  m.num_input_vertices = static_cast<uint32_t>(nv);
 
   // ---- .ele ----
   TextRecords ele(ele_path);
@@ -60,9 +58,8 @@ Mesh read_triangle_mesh(const std::string& node_path, const std::string& ele_pat
   if (corners != 3 && corners != 6) ele.fail("nodes per triangle must be 3 or 6, not " + std::to_string(corners));
   if (ta < 0 || ta > 1000000) ele.fail("bad attribute count " + std::to_string(ta));
   fi.num_triangle_attrs = static_cast<int>(ta);
-  m.reserve_triangles(nt);
-  std::map<double, uint32_t> region_of;  // attribute value -> region index
-  uint64_t clockwise = 0, counterclockwise = 0;
+  std::vector<uint32_t> tri;
+  tri.reserve(3 * size_t(nt));
   for (long long t = 0; t < nt; ++t) {
     ele.need_next("a triangle line");
     const long long id = ele.integer(0, "triangle index");
@@ -75,17 +72,33 @@ Mesh read_triangle_mesh(const std::string& node_path, const std::string& ele_pat
       c[i] = static_cast<uint32_t>(v);
     }
     if (c[0] == c[1] || c[1] == c[2] || c[2] == c[0]) ele.fail("triangle repeats a vertex");
+    tri.insert(tri.end(), {c[0], c[1], c[2]});
+    if (ta > 0) fi.triangle_attrs.push_back(ele.real(1 + corners, "triangle attribute"));
+  }
+  return triangle_mesh(std::move(points), tri, fi.triangle_attrs, ele_path);
+}
+
+Mesh triangle_mesh(std::vector<Vec2> points, const std::vector<uint32_t>& corners, const std::vector<double>& attrs,
+                   const std::string& name) {
+  Mesh m;
+  const size_t nv = points.size(), nt = corners.size() / 3;
+  m.points = std::move(points);
+  m.vert_kind.assign(nv, GDMR_VERT_FREE);
+  m.num_input_vertices = static_cast<uint32_t>(nv);
+  m.reserve_triangles(nt);
+  std::map<double, uint32_t> region_of;  // attribute value -> region index
+  uint64_t clockwise = 0, counterclockwise = 0;
+  for (size_t t = 0; t < nt; ++t) {
+    const uint32_t* c = &corners[3 * t];
     const double a2 = area2(m.points[c[0]], m.points[c[1]], m.points[c[2]]);
     clockwise += a2 < 0;
     counterclockwise += a2 > 0;
     uint32_t region = GDMR_NONE;
-    if (ta > 0) {
-      const double a = ele.real(1 + corners, "triangle attribute");
-      fi.triangle_attrs.push_back(a);
-      auto [it, fresh] = region_of.try_emplace(a, static_cast<uint32_t>(m.regions.size()));
+    if (!attrs.empty()) {
+      auto [it, fresh] = region_of.try_emplace(attrs[t], static_cast<uint32_t>(m.regions.size()));
       if (fresh) {
         const Vec2 p = (m.points[c[0]] + m.points[c[1]] + m.points[c[2]]) * (1.0 / 3.0);
-        m.regions.push_back(Region{p, a, -1});
+        m.regions.push_back(Region{p, attrs[t], -1});
       }
       region = it->second;
     }
@@ -101,7 +114,7 @@ Mesh read_triangle_mesh(const std::string& node_path, const std::string& ele_pat
   try {
     link_neighbours(m);
   } catch (const std::runtime_error& e) {
-    throw InputError(ele_path + ": " + e.what());
+    throw InputError(name + ": " + e.what());
   }
   return m;
 }

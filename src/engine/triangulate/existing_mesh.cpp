@@ -204,21 +204,33 @@ void restore_area_regions(Mesh& m, AreaRegionTables& t) {
 }
 
 ExistingMesh read_existing_mesh(const ExistingMeshFiles& f) {
-  ExistingMesh out;
-  TriangleMeshFileInfo info;
-  out.mesh = read_triangle_mesh(f.node, f.ele, &info);
-  Mesh& m = out.mesh;
-  require_counterclockwise(m, f.ele, info.first_index);
-  out.triangle_attributes = info.num_triangle_attrs > 0;
-  if (!f.area.empty()) apply_area_bounds(m, read_area_file(f.area, m.num_triangles(), info.first_index), out.area_regions);
-
-  Pslg poly;
+  ExistingMeshParts parts;
+  parts.node = f.node;
+  parts.ele = f.ele;
+  parts.mesh = read_triangle_mesh(f.node, f.ele, &parts.info);
+  const Mesh& m = parts.mesh;
+  if (!f.area.empty()) parts.area = read_area_file(f.area, m.num_triangles(), parts.info.first_index);
   if (!f.poly.empty()) {
-    poly = read_pslg(f.poly);
-    require_same_vertices(poly, m, f.node);
+    parts.has_poly = true;
+    parts.poly = read_pslg(f.poly);
+    require_same_vertices(parts.poly, m, f.node);
   }
+  return prepare_existing_mesh(std::move(parts));
+}
+
+ExistingMesh prepare_existing_mesh(ExistingMeshParts parts) {
+  ExistingMesh out;
+  out.mesh = std::move(parts.mesh);
+  Mesh& m = out.mesh;
+  const TriangleMeshFileInfo& info = parts.info;
+  require_counterclockwise(m, parts.ele, info.first_index);
+  out.triangle_attributes = info.num_triangle_attrs > 0;
+  if (!parts.area.empty()) apply_area_bounds(m, parts.area, out.area_regions);
+
+  const Pslg& poly = parts.poly;
   std::vector<uint32_t> edge_of;
-  const std::vector<Subsegment> subs = collect_subsegments(m, f.poly.empty() ? nullptr : &poly, f.ele, edge_of, out);
+  const std::vector<Subsegment> subs =
+      collect_subsegments(m, parts.has_poly ? &poly : nullptr, parts.ele, edge_of, out);
   JoinedSegments joined = join_subsegments(m.points, subs);
   for (size_t i = 0; i < subs.size(); ++i) {
     const uint32_t e = edge_of[i], s = joined.segment_of[i];
@@ -229,12 +241,12 @@ ExistingMesh read_existing_mesh(const ExistingMeshFiles& f) {
   m.vert_kind = std::move(joined.vert_kind);
 
   Pslg& p = out.pslg;
-  p.source = f.node;
+  p.source = parts.node;
   p.first_index = info.first_index;
   p.points = m.points;
-  p.point_markers = std::move(info.point_markers);
+  p.point_markers = std::move(parts.info.point_markers);
   p.num_point_attrs = info.num_point_attrs;
-  if (p.num_point_attrs > 0) p.point_attrs = std::move(info.point_attrs);
+  if (p.num_point_attrs > 0) p.point_attrs = std::move(parts.info.point_attrs);
   p.segments = std::move(joined.segments);
   p.segment_lines = std::move(joined.lines);
   p.has_segments_section = true;
@@ -242,7 +254,7 @@ ExistingMesh read_existing_mesh(const ExistingMeshFiles& f) {
 
   for (uint32_t t = 0; t < m.num_triangles(); ++t)
     out.domain_area += 0.5 * area2(m.points[m.v(t, 0)], m.points[m.v(t, 1)], m.points[m.v(t, 2)]);
-  out.flips = make_constrained_delaunay(m, f.ele);
+  out.flips = make_constrained_delaunay(m, parts.ele);
   return out;
 }
 

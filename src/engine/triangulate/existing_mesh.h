@@ -1,6 +1,7 @@
 // The starting mesh when an existing mesh is refined (Triangle's -r): name.node + name.ele, with -p name.poly,
-// with -a (no number) name.area. Like Triangle's reconstruct step, it turns a bare triangle list into what the
-// refinement needs (see core/mesh.h, refine/segment_rules.h):
+// with -a (no number) name.area, or the same from arrays (api/input.h, Python's gdmr.triangulate(d, 'r')). Like
+// Triangle's reconstruct step, it turns a bare triangle list into what the refinement needs (see core/mesh.h,
+// refine/segment_rules.h):
 //  * subsegments: every edge the .poly lists (each must be an edge of the mesh) and every boundary edge of the
 //    mesh (marker 1 unless the .poly lists it), marked in tri_seg on both sides;
 //  * segments: consecutive subsegments that are collinear (within rounding) and share a marker are joined back
@@ -20,6 +21,7 @@
 
 #include "../core/mesh.h"
 #include "../core/pslg.h"
+#include "../io/mesh_reader.h"
 
 namespace gdmr {
 
@@ -57,10 +59,24 @@ struct ExistingMesh {
   std::vector<std::string> warnings;
 };
 
+// -r's input once read, from files (read_existing_mesh) or arrays (api/input.h): the mesh as io/mesh_reader.h
+// makes it, what its files held besides it, the .poly's segments and holes and the .area's bounds. `node` and
+// `ele` are what messages name: the files, or "<input>" for arrays.
+struct ExistingMeshParts {
+  Mesh mesh;
+  TriangleMeshFileInfo info;
+  bool has_poly = false;
+  Pslg poly;                 // with has_poly: segments (mesh edges) and holes; its vertices are the mesh's
+  std::vector<double> area;  // one bound per triangle (-1: none), or empty: no per-triangle bounds
+  std::string node = "<input>", ele = "<input>";
+};
+
 // Throws InputError "file:line: problem" for bad files: everything mesh_reader.h and poly_reader.h refuse, an
 // inverted or degenerate triangle, a .poly segment that is not an edge of the mesh (or whose ends coincide), a
 // .poly whose vertices differ from the mesh's, a bad .area file (area_reader.h), and a mesh whose flips do not
 // end (overlapping triangles).
 ExistingMesh read_existing_mesh(const ExistingMeshFiles& files);
+// The reconstruction itself, for parts read or built elsewhere; the same errors from the mesh and the segments.
+ExistingMesh prepare_existing_mesh(ExistingMeshParts parts);
 
 }  // namespace gdmr
