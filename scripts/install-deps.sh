@@ -15,7 +15,7 @@ PKGS=(
   pybind11-dev python3-dev python3-numpy
   clang libclang-rt-14-dev
   xvfb xauth imagemagick
-  python3-meshio
+  python3-meshio python3-vtk9
 )
 missing=()
 for p in "${PKGS[@]}"; do

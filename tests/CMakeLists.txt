@@ -25,6 +25,14 @@ add_test(NAME install_and_example
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/examples ${CMAKE_COMMAND})
 set_tests_properties(install_and_example PROPERTIES TIMEOUT 180)
 
+# VTK itself (vtkXMLUnstructuredGridReader) reads the compressed binary .vtu the gdmr program writes. Debian's
+# python3-vtk9 is built for /usr/bin/python3, whatever python3 comes first on the PATH; without VTK the test
+# reports itself skipped (exit 77).
+if(EXISTS /usr/bin/python3)
+  add_test(NAME vtk_reads_vtu COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_vtk_vtu.py $<TARGET_FILE:gdmr>)
+  set_tests_properties(vtk_reads_vtu PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+endif()
+
 # The include rules between the source folders (docs/ARCHITECTURE.md, Layers): a grep, no build needed.
 add_test(NAME layering COMMAND sh ${PROJECT_SOURCE_DIR}/scripts/check-layering.sh ${PROJECT_SOURCE_DIR})
 # The installed headers find each other without an include directory of their own: every include in an engine
