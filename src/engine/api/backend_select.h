@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "core/mesh.h"
-#include "core/refine_options.h"
-#include "refine/backend.h"
+#include "../core/mesh.h"
+#include "../core/refine_options.h"
+#include "../refine/backend.h"
 
 namespace gdmr {
 

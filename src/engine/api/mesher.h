@@ -17,14 +17,14 @@
 #include <string>
 #include <vector>
 
-#include "api/mesh_arrays.h"
-#include "api/mesh_options.h"
-#include "api/pipeline.h"
-#include "check/checker.h"
-#include "check/quality_stats.h"
-#include "core/mesh.h"
-#include "core/pslg.h"
-#include "refine/driver.h"
+#include "mesh_arrays.h"
+#include "mesh_options.h"
+#include "pipeline.h"
+#include "../check/checker.h"
+#include "../check/quality_stats.h"
+#include "../core/mesh.h"
+#include "../core/pslg.h"
+#include "../refine/driver.h"
 
 namespace gdmr {
 
@@ -50,6 +50,9 @@ class Mesher {
   // Creates the backend, validates the input (repairing what validate_pslg repairs, with warnings) and builds the
   // initial triangulation. Nothing is refined yet.
   Mesher(Pslg input, const MeshOptions& opt);
+  // The same from any source (api/pipeline.h): a file, or an existing mesh to refine further (Triangle's -r, from
+  // files or from arrays: existing_mesh_from_arrays in api/input.h).
+  Mesher(MeshSource source, const MeshOptions& opt);
   ~Mesher();
   Mesher(Mesher&&) noexcept;
   Mesher& operator=(Mesher&&) noexcept;

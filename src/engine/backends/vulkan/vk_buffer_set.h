@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "backends/vulkan/vk_buffer.h"
-#include "core/layout.h"
+#include "vk_buffer.h"
+#include "../../core/layout.h"
 
 namespace gdmr {
 
