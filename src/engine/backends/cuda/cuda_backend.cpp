@@ -347,11 +347,9 @@ class CudaBackend final : public CudaBackendApi {
     return a;
   }
 
-  // Grows a buffer to at least `bytes` (geometrically, so repeated growth stays amortised). Scratch buffers
-  // (gpu_buffer_preserved) come fresh and zero-filled, the old one freed first; the mesh arrays are copied, the
-  // old and the new held together for the copy (counted in the peak).
-  // Grows buffer b (refine/gpu_transfer.h gpu_reserve says what `exact` means); each kept buffer is copied on its
-  // own, so only its old block is held beside the new one.
+  // Grows buffer b to at least `bytes` (exactly, or by 1.5x: refine/gpu_transfer.h gpu_reserve). Scratch buffers
+  // (gpu_buffer_preserved) come fresh and zero-filled, the old one freed first; a mesh array is copied on its own,
+  // only its old block held beside the new one (counted in the peak).
   void ensure(uint32_t b, size_t bytes, bool exact = false) {
     if (buf_[b].size() >= bytes) return;
     const auto t0 = std::chrono::steady_clock::now();
