@@ -27,18 +27,9 @@ bench() {  # bench NAME BUILD SECONDS AREA...
     --csv "$out/${name}_$build.csv" > "$out/${name}_$build.md" 2>&1
   echo "exit $?"; grep -E "^\|" "$out/${name}_$build.md" | tail -4
 }
-for build in new base; do
-  [ "$build" = base ] && [ "${SKIP_BASE:-0}" = 1 ] && continue
-  bench lake_1m_16m $build 70 0.125 0.0079
-  bench lake110 $build 100 0.00115
-done
-bench lake64 new 70 0.00197
-if [ "${SKIP_PAPER:-0}" != 1 ]; then
-  echo "== paper six q30 $(date -u +%T)"
-  timeout 100 ./.devbin/bench_paper_table --backends vulkan,cuda --mis host,device --stops q30 --min-seconds 0.2 \
-    --csv "$out/paper_q30_device.csv" > "$out/paper_q30_device.md" 2>&1
-  echo "exit $?"; tail -30 "$out/paper_q30_device.md"
-fi
+# In the order of what matters most: whatever a cut-short call leaves in $OUT comes back.
+bench lake_1m_16m new 70 0.125 0.0079
+[ "${SKIP_BASE:-0}" = 1 ] || bench lake_1m_16m base 70 0.125 0.0079
 echo "== crossover: the CLI end to end (device creation included), wall seconds $(date -u +%T)"
 for a in 20 5 1.25 0.3 0.08; do
   timeout 60 ./.devbin/gdmr -V -pq30a$a --backend auto --output /tmp/xover assets/lake_superior.poly | grep -E "^(backend|refine) " | tee -a "$out/crossover.txt"
@@ -50,6 +41,15 @@ for a in 20 5 1.25 0.3 0.08; do
     echo "crossover a=$a backend=$be rc=$rc triangles=$tri seconds=$(awk "BEGIN { print $t1 - $t0 }")" | tee -a "$out/crossover.txt"
   done
 done
+if [ "${SKIP_PAPER:-0}" != 1 ]; then
+  echo "== paper six q30 $(date -u +%T)"
+  timeout 100 ./.devbin/bench_paper_table --backends vulkan,cuda --mis host,device --stops q30 --min-seconds 0.2 \
+    --csv "$out/paper_q30_device.csv" > "$out/paper_q30_device.md" 2>&1
+  echo "exit $?"; tail -30 "$out/paper_q30_device.md"
+fi
+bench lake110 new 100 0.00115
+[ "${SKIP_BASE:-0}" = 1 ] || bench lake110 base 100 0.00115
+bench lake64 new 70 0.00197
 bench lake256 new 120 0.000493
 [ -n "${GDMR_LARGEST_AREA:-}" ] && bench lake_largest new 150 "$GDMR_LARGEST_AREA"
 echo "== end $(date -u +%T)"
