@@ -6,7 +6,7 @@
 #  3. this build alone at ~64M and ~256M (and the largest that fits: GDMR_LARGEST_AREA);
 #  4. the paper's six domains at -q30 in the resident loop (device MIS) and host MIS, vulkan and cuda.
 # Expects .devbin/ (scripts/make-device-bundle.sh, plus bench_backends_base) and .gl/. Results in $OUT.
-# Knobs: T_TESTS (seconds for step 1, 0 skips it), SKIP_BASE=1, SKIP_PAPER=1.
+# Knobs: T_TESTS (seconds for step 1, 0 skips it), TESTS_ONLY=1, SKIP_BASE=1, SKIP_PAPER=1.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out="${OUT:-out/device}"
@@ -17,6 +17,7 @@ if [ "${T_TESTS:-150}" != 0 ]; then
   timeout "${T_TESTS:-150}" ./.devbin/gdmr_tests --gtest_filter='*vulkan*:*Vk*:*cuda*:*Cuda*:GpuTransfer.*:*Resident*:*DeviceMis*' > "$out/gpu_tests.log" 2>&1
   echo "gdmr_tests exit $?"; grep -E "^\[  FAILED|PASSED|SKIPPED \]|tests ran" "$out/gpu_tests.log" | tail -25
 fi
+[ "${TESTS_ONLY:-0}" = 1 ] && exit 0
 common=(--mis device --batch 8 --check-distinct --cgal-max-triangles 0 --cpu-max-triangles 0)
 bench() {  # bench NAME BUILD SECONDS AREA...
   local name=$1 build=$2 secs=$3 bin=./.devbin/bench_backends
