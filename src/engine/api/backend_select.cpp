@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "core/geometry.h"
 #include "refine/sizing_field.h"
 
 #ifdef GDMR_HAVE_VULKAN
@@ -103,8 +104,8 @@ bool auto_may_use_gpu() { return may_have_gpu(); }
 uint64_t expected_refined_triangles(const Mesh& initial, const RefineOptions& opt) {
   double total = 0;
   for (uint32_t t = 0; t < initial.num_triangles(); ++t) {
-    const Vec2 a = initial.points[initial.v(t, 0)], b = initial.points[initial.v(t, 1)], c = initial.points[initial.v(t, 2)];
-    const double area = 0.5 * std::fabs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+    const double area = 0.5 * std::fabs(area2(initial.points[initial.v(t, 0)], initial.points[initial.v(t, 1)],
+                                              initial.points[initial.v(t, 2)]));
     double bound = opt.max_area > 0 ? opt.max_area : INFINITY;
     if (opt.regional_areas && initial.tri_region[t] < initial.regions.size()) {
       const double r = initial.regions[initial.tri_region[t]].max_area;

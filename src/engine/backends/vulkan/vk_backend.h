@@ -23,8 +23,6 @@ struct VulkanBackendOptions {
   uint64_t memory_budget = 0;     // bytes of device memory the backend may hold (--gpu-memory); 0: no limit
 };
 
-// Cumulative GPU time of one pass over a run.
-
 class VulkanBackendApi : public Backend {
  public:
   virtual const VkContext& context() const = 0;

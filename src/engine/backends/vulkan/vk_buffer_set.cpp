@@ -52,30 +52,44 @@ void VkBufferSet::note_peak() {
   peak_ = std::max(peak_, held);
 }
 
+// The pending fill (and copy) of buffer b, or nullptr.
+VkBufferSet::Pending* VkBufferSet::pending_for(uint32_t b) {
+  auto it = std::find_if(pending_.begin(), pending_.end(), [&](const Pending& g) { return g.target == buf_[b].handle(); });
+  return it == pending_.end() ? nullptr : &*it;
+}
+
+// Frees buffer b and allocates `bytes` in its place, to be zero-filled (and, where its old block still waited,
+// copied) by the next flush. On failure b gets `fallback` bytes back (what was just freed) and the error goes on.
+void VkBufferSet::replace(uint32_t b, VkDeviceSize bytes, VkDeviceSize fallback) {
+  Pending* pending = pending_for(b);
+  const std::string name = buf_[b].name();
+  buf_[b] = VkBufferBox();
+  auto retarget = [&] {
+    if (pending) pending->target = buf_[b].handle();
+    else pending_.push_back({VkBufferBox(), buf_[b].handle(), 0});
+  };
+  try {
+    buf_[b] = VkBufferBox(*ctx_, bytes, name);
+  } catch (...) {
+    buf_[b] = VkBufferBox(*ctx_, fallback, name);
+    retarget();
+    throw;
+  }
+  retarget();
+}
+
 bool VkBufferSet::ensure(uint32_t b, VkDeviceSize bytes, bool keep, bool exact) {
   if (buf_[b].size() >= bytes) return false;
   const VkDeviceSize old = buf_[b].size();
   const VkDeviceSize grown = exact ? bytes : std::max<VkDeviceSize>(bytes, old + old / 2);
-  const std::string name = buf_[b].name();
-  check_budget(grown - old, name.c_str());
-  auto pending = std::find_if(pending_.begin(), pending_.end(), [&](const Pending& g) { return g.target == buf_[b].handle(); });
-  if (pending != pending_.end() || !keep) {
+  check_budget(grown - old, buf_[b].name().c_str());
+  if (!keep || pending_for(b)) {
     // Nothing in the block needs keeping (scratch, or grown since the last flush and not yet filled).
-    buf_[b] = VkBufferBox();
-    try {
-      buf_[b] = VkBufferBox(*ctx_, grown, name);
-    } catch (...) {
-      buf_[b] = VkBufferBox(*ctx_, old, name);  // what was just freed
-      if (pending != pending_.end()) pending->target = buf_[b].handle();
-      else pending_.push_back({VkBufferBox(), buf_[b].handle(), 0});
-      throw;
-    }
-    if (pending != pending_.end()) pending->target = buf_[b].handle();
-    else pending_.push_back({VkBufferBox(), buf_[b].handle(), 0});
+    replace(b, grown, old);
     note_peak();
     return true;
   }
-  VkBufferBox bigger(*ctx_, grown, name);  // throws GpuMemoryError, leaving this buffer intact
+  VkBufferBox bigger(*ctx_, grown, buf_[b].name());  // throws GpuMemoryError, leaving this buffer intact
   pending_.push_back({std::move(buf_[b]), bigger.handle(), old});
   buf_[b] = std::move(bigger);
   note_peak();
@@ -85,12 +99,7 @@ bool VkBufferSet::ensure(uint32_t b, VkDeviceSize bytes, bool keep, bool exact) 
 
 bool VkBufferSet::shrink_scratch(uint32_t b, VkDeviceSize bytes) {
   if (buf_[b].size() <= 2 * bytes) return false;
-  const std::string name = buf_[b].name();
-  auto pending = std::find_if(pending_.begin(), pending_.end(), [&](const Pending& g) { return g.target == buf_[b].handle(); });
-  buf_[b] = VkBufferBox();
-  buf_[b] = VkBufferBox(*ctx_, bytes, name);  // smaller than what was just freed
-  if (pending != pending_.end()) pending->target = buf_[b].handle();
-  else pending_.push_back({VkBufferBox(), buf_[b].handle(), 0});
+  replace(b, bytes, buf_[b].size());
   return true;
 }
 

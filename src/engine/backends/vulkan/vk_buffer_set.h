@@ -51,6 +51,8 @@ class VkBufferSet {
   };
   void check_budget(VkDeviceSize extra, const char* what) const;
   void note_peak();
+  Pending* pending_for(uint32_t b);
+  void replace(uint32_t b, VkDeviceSize bytes, VkDeviceSize fallback);
 
   VkContext* ctx_ = nullptr;
   uint64_t budget_ = 0, fixed_ = 0, peak_ = 0;
