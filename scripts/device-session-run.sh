@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
-# One device call (about 9 minutes, every step under `timeout`) for everything a session needs measured on a GPU:
+# One device call (about 9 minutes, every step under `timeout`) for everything a session needs measured on a GPU,
+# in the order of what matters most (a cut-short call returns what it has in $OUT):
 #  1. every vulkan / cuda test case on this build (bit-identical meshes, staged transfers, resident loop);
-#  2. Lake Superior -q30 in the resident loop at ~1M, ~16M and ~110M triangles, the baseline build (8af161e, before
-#     issues 14 and 17) and this build in the same call: end to end, GPU passes, fetch, peak device bytes/triangle;
-#  3. this build alone at ~64M and ~256M (and the largest that fits: GDMR_LARGEST_AREA);
-#  4. the paper's six domains at -q30 in the resident loop (device MIS) and host MIS, vulkan and cuda.
+#  2. Lake Superior -q30 in the resident loop at ~1M and ~16M triangles, this build then the baseline (8af161e,
+#     before issues 14 and 17): end to end, GPU passes, fetch, peak device bytes per triangle;
+#  3. the CLI end to end (device creation included) at -a20 .. -a0.08 on cpu, cuda and vulkan, and what auto chose;
+#  4. the paper's six domains at -q30, host and device MIS, vulkan and cuda;
+#  5. ~110M triangles, this build then the baseline; ~64M and ~256M (and GDMR_LARGEST_AREA) this build;
+#  6. bench/vs_triangle.py on cuda (the quality rows up to -q34 and area rows), for the GPU time column.
 # Expects .devbin/ (scripts/make-device-bundle.sh, plus bench_backends_base) and .gl/. Results in $OUT.
-# Knobs: T_TESTS (seconds for step 1, 0 skips it), TESTS_ONLY=1, SKIP_BASE=1, SKIP_PAPER=1.
+# Knobs: T_TESTS (seconds for step 1, 0 skips it), TESTS_ONLY=1, SKIP_BASE=1, SKIP_PAPER=1, SKIP_VS_TRIANGLE=1.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out="${OUT:-out/device}"
@@ -53,4 +56,11 @@ bench lake110 new 100 0.00115
 bench lake64 new 70 0.00197
 bench lake256 new 120 0.000493
 [ -n "${GDMR_LARGEST_AREA:-}" ] && bench lake_largest new 150 "$GDMR_LARGEST_AREA"
+if [ "${SKIP_VS_TRIANGLE:-0}" != 1 ] && command -v python3 >/dev/null; then
+  echo "== vs_triangle cuda $(date -u +%T)"  # the GPU time column of the table against Triangle 1.6
+  timeout 80 python3 bench/vs_triangle.py --gdmr ./.devbin/gdmr --backend cuda --timeout 15 --jobs 4 \
+    --switches=-pq20.7,-pq30,-pq33,-pq34,-pq30a1,-pq33a1,-pq30a0.0001,-pq33a0.0001,-pq30a0.01,-pq33a0.01 \
+    --csv "$out/vs_triangle_cuda.csv" > "$out/vs_triangle_cuda.md" 2> "$out/vs_triangle_cuda.err"
+  echo "vs_triangle exit $?"; tail -1 "$out/vs_triangle_cuda.err"
+fi
 echo "== end $(date -u +%T)"
