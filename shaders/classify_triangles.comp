@@ -11,6 +11,7 @@
 #include "triangle_status.glsl"
 #include "locate.glsl"
 #include "cavity.glsl"
+#include "star_search.glsl"
 
 layout(local_size_x = 128) in;
 
@@ -23,6 +24,7 @@ void main() {
   /* A poor triangle too small for its coordinates gets no candidate (rules_math.h below_resolution). */
   if (below_resolution(P(tv(t, 0u)), P(tv(t, 1u)), P(tv(t, 2u)), s.sh)) return;
   dvec2 cc = steiner_point(P(tv(t, 0u)), P(tv(t, 1u)), P(tv(t, 2u)), pc.off_constant);
+  if ((pc.flags & GDMR_PF_STAR_SEARCH) != 0u && s.bad_angle && !s.bad_area) cc = star_search(t, cc, s.sh);
   bool graded = (pc.flags & GDMR_PF_GRADED) != 0u;
   double priority = triangle_priority(graded, s.bad_angle, s.bad_area, s.re2, pc.ratio_bound2, s.sh, s.amax);
   uint where_;

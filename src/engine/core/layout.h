@@ -95,6 +95,7 @@
 #define GDMR_PF_RESIDENT 32u    /* the GPU-resident loop: item counts come from the LOOP block (see pass_n) */
 #define GDMR_PF_SWAP_WORK 64u   /* work_in and work_out trade places (the resident loop's odd flip rounds) */
 #define GDMR_PF_GRADED 128u     /* graded order (core/refine_options.h graded()): shortest edge first, spaced */
+#define GDMR_PF_STAR_SEARCH 256u /* rules_math.h's star search for poor triangles' points (refine/rule_params.h) */
 
 /* In the graded order, a poor triangle's footprint is its cavity plus this many rings of neighbouring triangles
  * (crossing subsegments, capped with the cavity at GDMR_MAX_FOOTPRINT), so no two Steiner points of one

@@ -23,6 +23,7 @@
 #define GDMR_K_ONE 1.0LF
 #define GDMR_K_SQRT_HALF 0.70710678118654752LF
 #define GDMR_K_SHELL_TOLERANCE 1e-6LF
+#define GDMR_K_HUGE 1e300LF
 #define GDMR_SQRT(x) sqrt(x)
 #define GDMR_FREXP(x, e) frexp(x, e)
 #define GDMR_LDEXP(x, e) ldexp(x, e)
@@ -43,6 +44,7 @@
 #define GDMR_K_ONE 1.0
 #define GDMR_K_SQRT_HALF 0.70710678118654752
 #define GDMR_K_SHELL_TOLERANCE 1e-6
+#define GDMR_K_HUGE 1e300
 #if defined(__CUDACC__)
 #define GDMR_SQRT(x) sqrt(x)
 #define GDMR_FREXP(x, e) frexp(x, &(e))
@@ -143,6 +145,94 @@ GDMR_FN GDMR_REAL2 steiner_point(GDMR_REAL2 a, GDMR_REAL2 b, GDMR_REAL2 c, doubl
   GDMR_PRECISE double od = ox * ox + oy * oy, cd = cx * cx + cy * cy;
   if (!(od < cd)) return cc;
   GDMR_PRECISE double rx = p.x + ox, ry = p.y + oy;
+  return GDMR_MAKE2(rx, ry);
+}
+
+/* Star search, beyond Triangle's range (angle bounds above GDMR_STAR_SEARCH_ABOVE_DEG, where Triangle's off-centres
+ * stop terminating): when the off-centre of a poor triangle would leave a poor triangle in its star (the new
+ * triangles joining the point to its cavity's boundary) or an edge shorter than the triangle's shortest edge pq,
+ * the point is chosen among GDMR_STAR_CANDIDATES points instead: GDMR_STAR_HEIGHTS heights on pq's bisector, from
+ * the off-centre's down to 7/8 |pq| (where the new edges to p and q are still at least |pq|), each with
+ * GDMR_STAR_SHIFTS shifts of |pq| / 8 either side along pq. Each candidate's star is scored (star_edge): its
+ * scale, the shortest new edge and the shortest edge of every poor star triangle, relative to |pq| and capped at
+ * 1, and its worst radius-edge ratio; the largest scale wins, then the smallest worst ratio (star_better). Keeping
+ * the scale at |pq| is what stops the cascade of ever smaller triangles that makes refinement run forever at
+ * 35-36 degrees: a search in the spirit of Erten and Üngör's locally optimal Steiner points (a sampled selection
+ * region instead of their closed-form one). Candidate 0 is the off-centre itself. */
+#define GDMR_STAR_SEARCH_ABOVE_DEG 34.0
+#define GDMR_STAR_HEIGHTS 6
+#define GDMR_STAR_SHIFTS 2
+#define GDMR_STAR_CANDIDATES (GDMR_STAR_HEIGHTS * (2 * GDMR_STAR_SHIFTS + 1))
+
+struct StarScore {
+  double worst;  /* largest squared radius-edge ratio of a star triangle */
+  double scale2; /* smallest squared new edge, or shortest edge of a poor star triangle */
+  int ok;        /* 1: every star triangle counter-clockwise (and, by the caller, the point placeable) */
+};
+
+GDMR_FN StarScore star_begin() {
+  StarScore s;
+  s.worst = 0.0;
+  s.scale2 = GDMR_K_HUGE;
+  s.ok = 1;
+  return s;
+}
+
+/* Adds the star triangle (u, v, x) of boundary edge u -> v (counter-clockwise around the cavity). */
+GDMR_FN StarScore star_edge(StarScore s, GDMR_REAL2 u, GDMR_REAL2 v, GDMR_REAL2 x, double ratio_bound2) {
+  Shape sh = tri_shape(u, v, x);
+  if (!(sh.area > 0.0)) {
+    s.ok = 0;
+    return s;
+  }
+  double re2 = radius_edge2(sh);
+  double e2 = GDMR_MIN(sh.l1, sh.l2); /* the new edges v -> x and x -> u */
+  if (re2 > ratio_bound2) e2 = GDMR_MIN(e2, shortest2(sh));
+  s.scale2 = GDMR_MIN(s.scale2, e2);
+  s.worst = GDMR_MAX(s.worst, re2);
+  return s;
+}
+
+/* The score's scale relative to the poor triangle's shortest edge (squared, capped at 1). */
+GDMR_FN double star_scale(StarScore s, double short2) {
+  GDMR_PRECISE double r = s.scale2 / short2;
+  return GDMR_MIN(r, GDMR_K_ONE);
+}
+
+/* Is candidate score c better than the best so far, b (both placeable)? */
+GDMR_FN bool star_better(StarScore c, StarScore b, double short2) {
+  double sc = star_scale(c, short2), sb = star_scale(b, short2);
+  return sc > sb || (sc == sb && c.worst < b.worst);
+}
+
+/* Does the off-centre need no search: its star is all good and keeps the scale? */
+GDMR_FN bool star_good(StarScore s, double ratio_bound2, double short2) {
+  return s.ok != 0 && s.worst <= ratio_bound2 && star_scale(s, short2) >= GDMR_K_ONE;
+}
+
+/* Candidate k (1 <= k < GDMR_STAR_CANDIDATES; k = GDMR_STAR_SHIFTS is the off-centre itself, skipped by the
+ * callers) for the poor counter-clockwise triangle (a, b, c) whose off-centre (steiner_point) is `base`. */
+GDMR_FN GDMR_REAL2 star_candidate(GDMR_REAL2 a, GDMR_REAL2 b, GDMR_REAL2 c, GDMR_REAL2 base, int k) {
+  GDMR_PRECISE double ab = dist2(a, b), ca = dist2(c, a), bc = dist2(b, c);
+  GDMR_REAL2 p = a, q = b; /* the shortest edge, with steiner_point's tie rule, counter-clockwise */
+  if (!(ab < ca && ab < bc)) {
+    if (ca < bc) {
+      p = c;
+      q = a;
+    } else {
+      p = b;
+      q = c;
+    }
+  }
+  GDMR_PRECISE double len = GDMR_SQRT(dist2(p, q));
+  GDMR_PRECISE double mx = (p.x + q.x) * 0.5, my = (p.y + q.y) * 0.5;
+  GDMR_PRECISE double ux = (q.x - p.x) / len, uy = (q.y - p.y) / len; /* along pq; the normal (-uy, ux) */
+  GDMR_PRECISE double h0 = (base.x - mx) * (-uy) + (base.y - my) * ux;
+  GDMR_PRECISE double hmin = 0.875 * len;
+  int i = k / (2 * GDMR_STAR_SHIFTS + 1), j = k - i * (2 * GDMR_STAR_SHIFTS + 1) - GDMR_STAR_SHIFTS;
+  GDMR_PRECISE double h = h0 - (h0 - hmin) * double(i) / double(GDMR_STAR_HEIGHTS - 1);
+  GDMR_PRECISE double sft = 0.125 * len * double(j);
+  GDMR_PRECISE double rx = mx - uy * h + ux * sft, ry = my + ux * h + uy * sft;
   return GDMR_MAKE2(rx, ry);
 }
 

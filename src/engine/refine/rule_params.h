@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "../core/refine_options.h"
+#include "../core/rules_math.h"
 
 namespace gdmr {
 
@@ -13,6 +14,7 @@ struct RuleParams {
   double off_constant = 0;         // steiner_point's off: 0.475 cot(theta / 2) with off-centres, 0: circumcentres
   double lens = 0;                 // encroaches' lens: cos^2(2 theta) with diametral lenses, 0: diametral circles
   bool graded = false;             // RefineOptions::graded(): shortest edge first, footprints spaced (GDMR_PF_GRADED)
+  bool star_search = false;        // rules_math.h's star search for poor triangles' points (GDMR_PF_STAR_SEARCH)
 };
 
 
@@ -27,6 +29,7 @@ inline RuleParams rule_params(const RefineOptions& opt) {
   // the point that would make the new triangle's angle exactly theta, so rounding never leaves it poor.
   const double c = std::cos(theta);
   if (opt.off_centres && c < 1.0) r.off_constant = 0.475 * std::sqrt((1.0 + c) / (1.0 - c));
+  r.star_search = opt.star_search && r.off_constant > 0 && opt.min_angle_deg > GDMR_STAR_SEARCH_ABOVE_DEG;
   if (opt.diametral_lenses) {
     const double k = 2.0 * c * c - 1.0;  // cos(2 theta)
     r.lens = k * k;

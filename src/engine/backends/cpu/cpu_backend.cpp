@@ -2,6 +2,8 @@
 // counterpart and the oracle the GPU passes are tested against.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "backends/cpu/locate.h"
 #include "core/geometry.h"
@@ -121,18 +123,74 @@ class CpuBackend final : public Backend {
   // rings: the graded order's spacing (add_rings), for triangles' points only.
   void push_footprint(Candidate& c, const uint32_t* seeds, int n, CandidateSet& out, double lens, uint32_t rings = 0) {
     c.fp_begin = static_cast<uint32_t>(out.footprint.size());
-    ++cavity_round_;
-    if (cavity_stamp_.size() < m_->num_triangles()) cavity_stamp_.resize(m_->num_triangles() * 2, 0);
-    if (cavity_round_ == 0) {
-      std::fill(cavity_stamp_.begin(), cavity_stamp_.end(), 0);
-      cavity_round_ = 1;
-    }
+    next_cavity_round();
     enc_.clear();
     cavity(*m_, c.point, seeds, n, out.footprint, enc_, cavity_stamp_, cavity_round_, lens);
     if (rings > 0) add_rings(*m_, rings, c.fp_begin, out.footprint, cavity_stamp_, cavity_round_);
     c.fp_count = static_cast<uint32_t>(out.footprint.size()) - c.fp_begin;
     c.new_triangles = c.loc == GDMR_LOC_ON_EDGE && m_->twin(c.where) == GDMR_NONE ? 1 : 2;
     out.cands.push_back(c);
+  }
+
+  void next_cavity_round() {
+    ++cavity_round_;
+    if (cavity_stamp_.size() < m_->num_triangles()) cavity_stamp_.resize(m_->num_triangles() * 2, 0);
+    if (cavity_round_ == 0) {
+      std::fill(cavity_stamp_.begin(), cavity_stamp_.end(), 0);
+      cavity_round_ = 1;
+    }
+  }
+
+  // The star of point x placed from poor triangle t (rules_math.h star_edge over its cavity's boundary); false when
+  // x cannot be placed there (beyond or on a subsegment, encroaching a splittable one, or a star turned inside out).
+  bool star_of(uint32_t t, Vec2 x, StarScore& s) {
+    const Mesh& m = *m_;
+    const Location loc = locate_from(m, t, x);
+    uint32_t seeds[2] = {loc.where, GDMR_NONE};
+    int ns = 1;
+    if (loc.kind == Location::kOnEdge && m.seg(loc.where) == GDMR_NONE) {
+      seeds[0] = GDMR_EDGE_TRI(loc.where);
+      seeds[1] = GDMR_EDGE_TRI(m.twin(loc.where));
+      ns = 2;
+    } else if (loc.kind != Location::kInTriangle) {
+      return false;
+    }
+    next_cavity_round();
+    star_fp_.clear();
+    enc_.clear();
+    cavity(m, x, seeds, ns, star_fp_, enc_, cavity_stamp_, cavity_round_, rules_.lens);
+    for (uint32_t e : enc_)
+      if (splittable(e)) return false;
+    s = star_begin();
+    for (uint32_t u : star_fp_)
+      for (uint32_t i = 0; i < 3; ++i) {
+        const uint32_t e = GDMR_EDGE_REF(u, i), tw = m.twin(e);
+        if (m.seg(e) == GDMR_NONE && tw != GDMR_NONE && cavity_stamp_[GDMR_EDGE_TRI(tw)] == cavity_round_) continue;
+        s = star_edge(s, m.points[m.org(e)], m.points[m.dst(e)], x, rules_.ratio_bound2);
+      }
+    return s.ok != 0;
+  }
+
+  // The star search of rules_math.h: the off-centre `base` unless a candidate's star is better; n = -1 is the
+  // off-centre, which ends the search when its star is good (shaders/star_search.glsl, the same loop).
+  Vec2 star_search(uint32_t t, Vec2 a, Vec2 b, Vec2 c, Shape sh, Vec2 base) {
+    const double short2 = shortest2(sh);
+    StarScore best = star_begin();
+    bool have = false;
+    Vec2 point = base;
+    for (int n = -1; n < GDMR_STAR_CANDIDATES; ++n) {
+      if (n == GDMR_STAR_SHIFTS) continue;  // the off-centre, tried first
+      const Vec2 x = n < 0 ? base : star_candidate(a, b, c, base, n);
+      StarScore s;
+      const bool placed = star_of(t, x, s);
+      if (n < 0 && placed && star_good(s, rules_.ratio_bound2, short2)) return base;
+      if (placed && (!have || star_better(s, best, short2))) {
+        best = s;
+        point = x;
+        have = true;
+      }
+    }
+    return point;
   }
 
   // The tightest of the global (-a), regional (-a without a number) and sizing-field bounds; <= 0: none.
@@ -176,6 +234,7 @@ class CpuBackend final : public Backend {
       Candidate k;
       k.kind = GDMR_CAND_CIRCUMCENTER;
       k.point = steiner_point(a, b, c, rules_.off_constant);
+      if (rules_.star_search && bad_angle && !bad_area) k.point = star_search(t, a, b, c, sh.rules(), k.point);
       k.source = t;
       k.priority = triangle_priority(rules_.graded, bad_angle, bad_area, re2, rules_.ratio_bound2, sh.rules(), amax);
       const Location loc = locate_from(m, t, k.point);
@@ -234,7 +293,7 @@ class CpuBackend final : public Backend {
   std::vector<uint32_t> flags_;
   RuleParams rules_;
   std::vector<uint32_t> dirty_;
-  std::vector<uint32_t> split_stamp_, cavity_stamp_, enc_;  // per edge slot / per triangle round stamps
+  std::vector<uint32_t> split_stamp_, cavity_stamp_, enc_, star_fp_;  // per edge slot / per triangle round stamps
   uint32_t round_ = 0, cavity_round_ = 0;
 };
 

@@ -11,6 +11,7 @@
 #include "backends/cuda/cuda_pass.h"
 #include "backends/cuda/cuda_predicates.cuh"
 #include "backends/cuda/cuda_rules.cuh"
+#include "backends/cuda/cuda_star_search.cuh"
 #include "backends/cuda/cuda_topology.cuh"
 
 namespace gdmr::cuda {
@@ -76,13 +77,14 @@ __device__ void classify_triangles_item(const DeviceMesh& m, const u32 t) {
   const TriStatus s = triangle_status(m, t);
   if (s.status != kTriPoor) return;
   if (below_resolution(m.P(m.tv(t, 0u)), m.P(m.tv(t, 1u)), m.P(m.tv(t, 2u)), s.sh)) return;
-  const double2 cc = steiner_point(m.P(m.tv(t, 0u)), m.P(m.tv(t, 1u)), m.P(m.tv(t, 2u)), m.pc.off_constant);
+  Cavity cav;
+  double2 cc = steiner_point(m.P(m.tv(t, 0u)), m.P(m.tv(t, 1u)), m.P(m.tv(t, 2u)), m.pc.off_constant);
+  if ((m.pc.flags & GDMR_PF_STAR_SEARCH) != 0u && s.bad_angle && !s.bad_area) cc = star_search(m, cav, t, cc, s.sh);
   const bool graded = (m.pc.flags & GDMR_PF_GRADED) != 0u;
   const double priority = triangle_priority(graded, s.bad_angle, s.bad_area, s.re2, m.pc.ratio_bound2, s.sh, s.amax);
   u32 where = GDMR_NONE;
   const u32 kind = locate_from(m, t, cc, where);
   if (kind == kLocLost || kind == kLocOnVertex) return;
-  Cavity cav;
   if (kind == kLocBlocked || (kind == kLocOnEdge && m.e_seg(where) != GDMR_NONE)) {
     // The circumcentre lies beyond (or on) a subsegment: split that instead.
     atomicAdd(&m.counters[GDMR_CNT_REJECTED], 1u);

@@ -1,0 +1,50 @@
+/* The star search's glue (rules_math.h, "Star search"): each candidate point located from the poor triangle, its
+ * cavity grown (cavity.glsl) and the star over the cavity's boundary scored. Mirrors star_of and star_search in
+ * src/engine/backends/cpu/cpu_backend.cpp decision for decision, so every backend picks the same point. Leaves
+ * g_fp / g_encroached to the last candidate tried: the caller grows the chosen point's cavity again. */
+
+/* The star of x placed from poor triangle t; false when x cannot be placed there (beyond or on a subsegment,
+ * encroaching a splittable one, or a star turned inside out). */
+bool star_of(uint t, dvec2 x, out StarScore s) {
+  s = star_begin();
+  uint where_;
+  uint kind = locate_from(t, x, where_);
+  if (kind == LOC_ON_EDGE && e_seg(where_) == GDMR_NONE)
+    grow_cavity(x, e_tri(where_), e_tri(e_twin(where_)), pc.lens);
+  else if (kind == LOC_IN_TRIANGLE)
+    grow_cavity(x, where_, GDMR_NONE, pc.lens);
+  else
+    return false;
+  if (g_encroached != GDMR_NONE) return false;
+  for (uint k = 0u; k < g_fp_count; ++k)
+    for (uint i = 0u; i < 3u; ++i) {
+      uint e = GDMR_EDGE_REF(g_fp[k], i);
+      uint tw = e_twin(e);
+      if (e_seg(e) == GDMR_NONE && tw != GDMR_NONE && fp_contains(e_tri(tw))) continue;
+      s = star_edge(s, P(e_org(e)), P(e_dst(e)), x, pc.ratio_bound2);
+    }
+  return s.ok != 0;
+}
+
+/* The off-centre `base` of poor triangle t (shape sh) unless a candidate's star is better. One loop and one call
+ * of star_of (n = -1: the off-centre, which ends the search when its star is good), so the shader inlines the
+ * cavity walk once. */
+dvec2 star_search(uint t, dvec2 base, Shape sh) {
+  double short2 = shortest2(sh);
+  StarScore best = star_begin();
+  bool have = false;
+  dvec2 point = base;
+  for (int n = -1; n < GDMR_STAR_CANDIDATES; ++n) {
+    if (n == GDMR_STAR_SHIFTS) continue; /* the off-centre, tried first */
+    dvec2 x = n < 0 ? base : star_candidate(P(tv(t, 0u)), P(tv(t, 1u)), P(tv(t, 2u)), base, n);
+    StarScore sc;
+    bool placed = star_of(t, x, sc);
+    if (n < 0 && placed && star_good(sc, pc.ratio_bound2, short2)) return base;
+    if (placed && (!have || star_better(sc, best, short2))) {
+      best = sc;
+      point = x;
+      have = true;
+    }
+  }
+  return point;
+}
