@@ -4,23 +4,51 @@
  * g_fp / g_encroached to the last candidate tried: the caller grows the chosen point's cavity again. */
 
 /* The star of x placed from poor triangle t; false when x cannot be placed there (beyond or on a subsegment,
- * encroaching a splittable one, or a star turned inside out). */
+ * encroaching a splittable one, or a star turned inside out). The cavity is grown here, in arrays local to this
+ * function, rather than by cavity.glsl's grow_cavity into the module-scope g_fp: lavapipe (Mesa 22.3) loses
+ * g_fp's contents when grow_cavity runs inside a loop of more than a few trips (footprints with uninitialised
+ * words, then a crash). Same visiting order and bound as grow_cavity and backends/cpu/locate.cpp. */
 bool star_of(uint t, dvec2 x, out StarScore s) {
   s = star_begin();
   uint where_;
   uint kind = locate_from(t, x, where_);
-  if (kind == LOC_ON_EDGE && e_seg(where_) == GDMR_NONE)
-    grow_cavity(x, e_tri(where_), e_tri(e_twin(where_)), pc.lens);
-  else if (kind == LOC_IN_TRIANGLE)
-    grow_cavity(x, where_, GDMR_NONE, pc.lens);
-  else
+  uint fp[GDMR_MAX_FOOTPRINT];
+  uint n = 0u;
+  if (kind == LOC_ON_EDGE && e_seg(where_) == GDMR_NONE) {
+    fp[n++] = e_tri(where_);
+    uint other = e_tri(e_twin(where_));
+    if (other != fp[0]) fp[n++] = other;
+  } else if (kind == LOC_IN_TRIANGLE) {
+    fp[n++] = where_;
+  } else {
     return false;
-  if (g_encroached != GDMR_NONE) return false;
-  for (uint k = 0u; k < g_fp_count; ++k)
+  }
+  for (uint k = 0u; k < n; ++k) {
+    uint c = fp[k];
     for (uint i = 0u; i < 3u; ++i) {
-      uint e = GDMR_EDGE_REF(g_fp[k], i);
+      uint e = GDMR_EDGE_REF(c, i);
+      if (e_seg(e) != GDMR_NONE) {
+        if (splittable(e) && encroaches(P(e_org(e)), P(e_dst(e)), x, pc.lens)) return false;
+        continue;
+      }
       uint tw = e_twin(e);
-      if (e_seg(e) == GDMR_NONE && tw != GDMR_NONE && fp_contains(e_tri(tw))) continue;
+      if (tw == GDMR_NONE) continue;
+      uint u = e_tri(tw);
+      bool seen = false;
+      for (uint j = 0u; j < n; ++j) seen = seen || fp[j] == u;
+      if (seen) continue;
+      if (n < GDMR_MAX_FOOTPRINT && incircle(P(tv(u, 0u)), P(tv(u, 1u)), P(tv(u, 2u)), x) > 0) fp[n++] = u;
+    }
+  }
+  for (uint k = 0u; k < n; ++k)
+    for (uint i = 0u; i < 3u; ++i) {
+      uint e = GDMR_EDGE_REF(fp[k], i);
+      uint tw = e_twin(e);
+      if (e_seg(e) == GDMR_NONE && tw != GDMR_NONE) {
+        bool inside = false;
+        for (uint j = 0u; j < n; ++j) inside = inside || fp[j] == e_tri(tw);
+        if (inside) continue;
+      }
       s = star_edge(s, P(e_org(e)), P(e_dst(e)), x, pc.ratio_bound2);
     }
   return s.ok != 0;

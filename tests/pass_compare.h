@@ -34,7 +34,7 @@ struct PassCase {
 inline std::vector<PassCase> pass_cases() {
   return {PassCase{"key.poly", 30, -1, 3}, PassCase{"lake_superior_coarse.poly", 30, 20, 4},
           PassCase{"plate_with_hole.poly", 33, 0.01, 5}, PassCase{"small_angles.poly", 25, 0.5, 6},
-          PassCase{"airfoil.poly", 30, 0.01, 2}, PassCase{"airfoil.poly", 35, -1, 2}};
+          PassCase{"airfoil.poly", 30, 0.01, 2}, PassCase{"guitar.poly", 35, -1, 2}};
 }
 inline std::string pass_case_name(const ::testing::TestParamInfo<PassCase>& i) {
   const std::string n = i.param.asset;
