@@ -1,18 +1,15 @@
 /* The star search's glue (rules_math.h, "Star search"): each candidate point located from the poor triangle, its
- * cavity grown (cavity.glsl) and the star over the cavity's boundary scored. Mirrors star_of and star_search in
- * src/engine/backends/cpu/cpu_backend.cpp decision for decision, so every backend picks the same point. Leaves
- * g_fp / g_encroached to the last candidate tried: the caller grows the chosen point's cavity again. */
+ * cavity grown and the star over the cavity's boundary scored. Mirrors star_of and star_search in
+ * src/engine/backends/cpu/cpu_backend.cpp decision for decision, so every backend picks the same point. */
 
 /* The star of x placed from poor triangle t; false when x cannot be placed there (beyond or on a subsegment,
- * encroaching a splittable one, or a star turned inside out). The cavity is grown here, in arrays local to this
- * function, rather than by cavity.glsl's grow_cavity into the module-scope g_fp: lavapipe (Mesa 22.3) loses
- * g_fp's contents when grow_cavity runs inside a loop of more than a few trips (footprints with uninitialised
- * words, then a crash). Same visiting order and bound as grow_cavity and backends/cpu/locate.cpp. */
+ * encroaching a splittable one, a cavity past GDMR_STAR_MAX_CAVITY, or a star turned inside out). The cavity is
+ * grown as cavity.glsl's grow_cavity grows it (same visiting order), into an array of its own. */
 bool star_of(uint t, dvec2 x, out StarScore s) {
   s = star_begin();
   uint where_;
   uint kind = locate_from(t, x, where_);
-  uint fp[GDMR_MAX_FOOTPRINT];
+  uint fp[GDMR_STAR_MAX_CAVITY];
   uint n = 0u;
   if (kind == LOC_ON_EDGE && e_seg(where_) == GDMR_NONE) {
     fp[n++] = e_tri(where_);
@@ -37,7 +34,10 @@ bool star_of(uint t, dvec2 x, out StarScore s) {
       bool seen = false;
       for (uint j = 0u; j < n; ++j) seen = seen || fp[j] == u;
       if (seen) continue;
-      if (n < GDMR_MAX_FOOTPRINT && incircle(P(tv(u, 0u)), P(tv(u, 1u)), P(tv(u, 2u)), x) > 0) fp[n++] = u;
+      if (incircle(P(tv(u, 0u)), P(tv(u, 1u)), P(tv(u, 2u)), x) > 0) {
+        if (n == GDMR_STAR_MAX_CAVITY) return false;
+        fp[n++] = u;
+      }
     }
   }
   for (uint k = 0u; k < n; ++k)

@@ -6,6 +6,9 @@
 //    (shortest edge first, points spaced) within 10% of Triangle 1.6's counts (../shared/data/triangle_reference.csv)
 //    and below the worst-first order's; -q34 ends with the bound on every backend; every backend's mesh is the
 //    reference's, bit for bit, in both orders;
+//  * the star search above 34 degrees (rules_math.h): its candidates sample the selection region around the
+//    off-centre, it is on only above Triangle's range, -q35 ends with the bound where off-centres alone run on, and
+//    every backend picks the reference's points, bit for bit;
 //  * the non-convergence stop: a bound no rule reaches (-q36) ends with kNotConverging, bounded in size.
 #include <gtest/gtest.h>
 
@@ -71,6 +74,90 @@ TEST(PointRules, OffCentreLiesOnTheShortEdgesBisectorAndMakesAGoodTriangle) {
   }
 }
 
+// The star search's candidates (rules_math.h star_candidate): GDMR_STAR_HEIGHTS heights on the shortest edge's
+// bisector from the off-centre's down to 7/8 |pq|, each shifted by 0, +-1/8 and +-1/4 |pq| along pq;
+// candidate GDMR_STAR_SHIFTS is the off-centre itself.
+TEST(PointRules, StarCandidatesSampleTheSelectionRegionAroundTheOffCentre) {
+  RefineOptions opt;
+  opt.quality = true;
+  opt.min_angle_deg = 35;
+  const double off = rule_params(opt).off_constant;
+  std::mt19937_64 rng(35);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int tried = 0;
+  for (int k = 0; k < 5000; ++k) {
+    Vec2 a{u(rng), u(rng)}, b{u(rng), u(rng)}, c{u(rng), u(rng)};
+    if (area2(a, b, c) < 0) std::swap(b, c);
+    if (area2(a, b, c) < 1e-3) continue;
+    const Vec2 base = steiner_point(a, b, c, off);
+    if (base == circumcenter(a, b, c)) continue;  // the search starts from an off-centre
+    ++tried;
+    const double ab = dist2(a, b), bc = dist2(b, c), ca = dist2(c, a);
+    Vec2 p = a, q = b;
+    if (!(ab < ca && ab < bc)) {
+      if (ca < bc) p = c, q = a;
+      else p = b, q = c;
+    }
+    const double len = std::sqrt(dist2(p, q));
+    const Vec2 mid = (p + q) * 0.5, along = (q - p) * (1.0 / len), normal{-along.y, along.x};
+    const double h0 = dot(base - mid, normal);
+    EXPECT_NEAR(dot(star_candidate(a, b, c, base, GDMR_STAR_SHIFTS) - base, along), 0.0, 1e-12);
+    for (int n = 0; n < GDMR_STAR_CANDIDATES; ++n) {
+      const Vec2 x = star_candidate(a, b, c, base, n);
+      const int i = n / (2 * GDMR_STAR_SHIFTS + 1), j = n % (2 * GDMR_STAR_SHIFTS + 1) - GDMR_STAR_SHIFTS;
+      const double h = dot(x - mid, normal), s = dot(x - mid, along);
+      EXPECT_NEAR(h, h0 - (h0 - 0.875 * len) * i / (GDMR_STAR_HEIGHTS - 1), 1e-9 * len);
+      EXPECT_NEAR(s, 0.125 * len * j, 1e-9 * len);
+      // On the bisector no new edge to p or q is shorter than pq; shifted, at least 0.9 |pq| (the scores see it).
+      EXPECT_GE(std::sqrt(std::min(dist2(x, p), dist2(x, q))), (j == 0 ? 0.999 : 0.9) * len);
+    }
+  }
+  EXPECT_GT(tried, 1000);
+}
+
+// The star scores: the scale is the shortest new edge (or the shortest edge of a poor star triangle) over the
+// poor triangle's shortest edge, capped at 1; the larger scale wins, then the smaller worst radius-edge ratio.
+TEST(PointRules, StarScoresPreferTheKeptScaleThenTheBetterShape) {
+  const double bound2 = 1.0 / (4.0 * std::pow(std::sin(35 * M_PI / 180), 2));
+  const Vec2 u{0, 0}, v{1, 0};
+  StarScore good = star_edge(star_begin(), u, v, Vec2{0.5, 0.9}, bound2);  // near-equilateral, new edges ~1.03
+  EXPECT_EQ(good.ok, 1);
+  EXPECT_LE(good.worst, bound2);
+  EXPECT_TRUE(star_good(good, bound2, 1.0));
+  EXPECT_FALSE(star_good(good, bound2, 1.2));  // new edges shorter than a 1.2 shortest edge: the scale shrinks
+  const StarScore flat = star_edge(star_begin(), u, v, Vec2{0.5, 0.2}, bound2);  // poor, new edges ~0.54
+  EXPECT_GT(flat.worst, bound2);
+  EXPECT_NEAR(flat.scale2, 0.29, 1e-12);
+  EXPECT_TRUE(star_better(good, flat, 1.0));
+  EXPECT_FALSE(star_better(flat, good, 1.0));
+  const StarScore inside_out = star_edge(star_begin(), v, u, Vec2{0.5, 0.9}, bound2);  // clockwise
+  EXPECT_EQ(inside_out.ok, 0);
+  // Equal (capped) scales: the better shape wins.
+  const StarScore taller = star_edge(star_begin(), u, v, Vec2{0.5, 1.3}, bound2);
+  EXPECT_TRUE(star_better(good, taller, 1.0));
+}
+
+// On only above 34 degrees (Triangle's off-centres end up to there, and the meshes below keep Triangle's sizes),
+// and only with off-centres; --no-star-search turns it off.
+TEST(PointRules, StarSearchIsOnOnlyAboveTrianglesRange) {
+  RefineOptions opt;
+  opt.quality = true;
+  for (double q : {20.7, 30.0, 34.0}) {
+    opt.min_angle_deg = q;
+    EXPECT_FALSE(rule_params(opt).star_search) << q;
+  }
+  opt.min_angle_deg = 34.5;
+  EXPECT_TRUE(rule_params(opt).star_search);
+  opt.star_search = false;
+  EXPECT_FALSE(rule_params(opt).star_search);
+  opt.star_search = true;
+  opt.off_centres = false;
+  EXPECT_FALSE(rule_params(opt).star_search);
+  opt.off_centres = true;
+  opt.quality = false;
+  EXPECT_FALSE(rule_params(opt).star_search);
+}
+
 TEST(PointRules, DiametralLensIsTheAngleAtThePoint) {
   RefineOptions opt;
   opt.quality = true;
@@ -104,7 +191,7 @@ struct Outcome {
 
 // With check_angle off, the checker checks everything but the angle bound (a run stopped before it).
 Outcome refine_asset(const std::string& backend, const std::string& name, double q, bool off_centres = true,
-                     bool check_angle = true, bool graded_order = true) {
+                     bool check_angle = true, bool graded_order = true, bool star_search = true) {
   const Pslg p = asset(name);
   InitialTriangulation init = triangulate(p, {});
   RefineOptions opt;
@@ -112,6 +199,7 @@ Outcome refine_asset(const std::string& backend, const std::string& name, double
   opt.min_angle_deg = q;
   opt.off_centres = off_centres;
   opt.graded_order = graded_order;
+  opt.star_search = star_search;
   Outcome o;
   o.report = refine_on(backend, init.mesh, opt);
   CheckOptions c = converged_checks(p, init, opt);
@@ -161,6 +249,22 @@ TEST(PointRules, OffCentresMakeSmallerMeshesThanCircumcentres) {
   }
 }
 
+// -q35: off-centres alone run on without end on these (the non-convergence stop ends them); with the star search
+// they end with the bound met, the checker's verdict (docs/BENCHMARKS.md has every asset, and Triangle's counts).
+TEST(PointRules, StarSearchEndsAtQ35WhereOffCentresRunOn) {
+  for (const char* name : {"airfoil", "lake_superior", "small_angles"}) {
+    SCOPED_TRACE(name);
+    const Outcome plain = refine_asset("cpu", name, 35, true, false, true, false);
+    EXPECT_EQ(plain.report.stop, StopReason::kNotConverging) << plain.report.stop_message;
+    const Outcome star = refine_asset("cpu", name, 35);
+    EXPECT_EQ(star.report.stop, StopReason::kConverged) << star.report.stop_message;
+    EXPECT_EQ(star.report.final.poor, 0u);
+    EXPECT_TRUE(star.check.ok) << star.check.summary();
+    std::printf("[ point rules ] %-14s -q35: star search %llu triangles in %llu iterations\n", name,
+                static_cast<unsigned long long>(star.triangles), static_cast<unsigned long long>(star.report.iterations));
+  }
+}
+
 class PointRulesOnBackends : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override { GDMR_SKIP_IF_UNAVAILABLE(GetParam()); }
@@ -175,6 +279,22 @@ TEST_P(PointRulesOnBackends, Q34EndsWithTheBound) {
     EXPECT_EQ(o.report.final.poor, 0u);
     EXPECT_TRUE(o.check.ok) << o.check.summary();
     if (GetParam() != "cpu") EXPECT_EQ(o.triangles, refine_asset("cpu", name, 34).triangles);
+  }
+}
+
+// -q35 with the star search ends with the bound on every backend, with the reference's mesh bit for bit (each
+// candidate's cavity and star are the same decisions in C++, GLSL and CUDA).
+TEST_P(PointRulesOnBackends, Q35EndsWithTheBoundAndTheReferenceMesh) {
+  for (const char* name : {"key", "plate_with_hole", "airfoil", "guitar", "small_angles"}) {
+    SCOPED_TRACE(name);
+    const Outcome o = refine_asset(GetParam(), name, 35);
+    EXPECT_EQ(o.report.stop, StopReason::kConverged) << o.report.stop_message;
+    EXPECT_TRUE(o.check.ok) << o.check.summary();
+    if (GetParam() == "cpu") continue;
+    const Outcome ref = refine_asset("cpu", name, 35);
+    EXPECT_EQ(o.report.iterations, ref.report.iterations);
+    EXPECT_TRUE(o.points == ref.points) << o.points.size() << " vs " << ref.points.size() << " vertices";
+    EXPECT_TRUE(o.tri_v == ref.tri_v);
   }
 }
 

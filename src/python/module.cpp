@@ -99,6 +99,8 @@ Keywords parse_keywords(const char* fn, const py::kwargs& kw, bool run_keywords)
       o.concentric_shells = keyword<bool>(fn, key, value, "True or False");
     } else if (key == "off_centres") {
       o.off_centres = keyword<bool>(fn, key, value, "True or False");
+    } else if (key == "star_search") {
+      o.star_search = keyword<bool>(fn, key, value, "True or False");
     } else if (key == "graded_order") {
       o.graded_order = keyword<bool>(fn, key, value, "True or False");
     } else if (key == "diametral_lenses") {
@@ -186,6 +188,7 @@ Options (keywords; all optional):
   strict_segments=False  refuse crossing segments (default: split at the crossing, as Triangle does)
   shells=True            False: split segments at midpoints only (--no-shells)
   off_centres=True       False: plain circumcentres of poor triangles (--circumcentres)
+  star_search=True       False: no star search above 34 degrees (--no-star-search)
   diametral_lenses=True  False: encroachment by diametral circles (--diametral-circles)
   graded_order=True      False: worst triangles first even without an area bound (--worst-first)
   no_steiner_on_segments=0  1: no Steiner points on boundary segments (-Y); 2: on any segment (-YY)

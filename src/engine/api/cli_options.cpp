@@ -205,6 +205,9 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
       } else if (name == "circumcentres" || name == "circumcenters") {
         no_value();
         o.off_centres = false;
+      } else if (name == "no-star-search") {
+        no_value();
+        o.star_search = false;
       } else if (name == "worst-first") {
         no_value();
         o.graded_order = false;
@@ -312,6 +315,7 @@ Long options:
   --check             check the mesh (Delaunay, conformity, requested bounds); exit 3 if it fails
   --no-shells         split segments at midpoints only (no concentric shells at small input angles)
   --circumcentres     insert plain circumcentres of poor triangles (the seed paper's rule) instead of off-centres
+  --no-star-search    above -q34, keep the off-centre instead of searching for a point whose star keeps the scale
   --diametral-circles a subsegment is encroached inside its diametral circle (default with -q: its diametral lens)
   --worst-first       with -q and no area bound, take the worst triangles first (default there: the shortest
                       edge first, the iteration's points kept two triangles apart, as Triangle's order grades)

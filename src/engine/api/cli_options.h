@@ -59,6 +59,7 @@ struct CliOptions {
   std::string msh, msh22;         // --msh FILE (gmsh MSH 4.1), --msh22 FILE (MSH 2.2)
   bool concentric_shells = true;  // --no-shells clears it
   bool off_centres = true;        // --circumcentres clears it
+  bool star_search = true;        // --no-star-search clears it
   bool diametral_lenses = true;   // --diametral-circles clears it (and -D)
   bool graded_order = true;       // --worst-first clears it
   bool device_mis = false;        // --mis device

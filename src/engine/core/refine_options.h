@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <memory>
 
+#include "rules_math.h"  // GDMR_STAR_SEARCH_ABOVE_DEG
+
 namespace gdmr {
 
 class SizingGrid;  // refine/sizing_field.h
@@ -54,6 +56,9 @@ struct RefineOptions {
   // bound alone sets the mesh size, -q without -a, regional bounds or a sizing field. Where an area bound is in
   // force the worst triangles go first: area refinement makes the mesh nearly uniform, the meshes are already
   // smaller than Triangle's there, and shortest-first would take hundreds of iterations to sweep the scales.
+  bool star_search_on() const {
+    return quality && star_search && off_centres && min_angle_deg > GDMR_STAR_SEARCH_ABOVE_DEG;
+  }
   bool graded() const { return quality && graded_order && !(max_area > 0) && !regional_areas && !sizing; }
 };
 

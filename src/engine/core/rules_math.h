@@ -152,17 +152,21 @@ GDMR_FN GDMR_REAL2 steiner_point(GDMR_REAL2 a, GDMR_REAL2 b, GDMR_REAL2 c, doubl
  * stop terminating): when the off-centre of a poor triangle would leave a poor triangle in its star (the new
  * triangles joining the point to its cavity's boundary) or an edge shorter than the triangle's shortest edge pq,
  * the point is chosen among GDMR_STAR_CANDIDATES points instead: GDMR_STAR_HEIGHTS heights on pq's bisector, from
- * the off-centre's down to 7/8 |pq| (where the new edges to p and q are still at least |pq|), each with
- * GDMR_STAR_SHIFTS shifts of |pq| / 8 either side along pq. Each candidate's star is scored (star_edge): its
+ * the off-centre's down to 7/8 |pq| (where, on the bisector, the new edges to p and q are still |pq| long), each
+ * with GDMR_STAR_SHIFTS shifts of |pq| / 8 either side along pq. Each candidate's star is scored (star_edge): its
  * scale, the shortest new edge and the shortest edge of every poor star triangle, relative to |pq| and capped at
  * 1, and its worst radius-edge ratio; the largest scale wins, then the smallest worst ratio (star_better). Keeping
  * the scale at |pq| is what stops the cascade of ever smaller triangles that makes refinement run forever at
  * 35-36 degrees: a search in the spirit of Erten and Üngör's locally optimal Steiner points (a sampled selection
- * region instead of their closed-form one). Candidate 0 is the off-centre itself. */
+ * region instead of their closed-form one). */
 #define GDMR_STAR_SEARCH_ABOVE_DEG 34.0
 #define GDMR_STAR_HEIGHTS 6
 #define GDMR_STAR_SHIFTS 2
 #define GDMR_STAR_CANDIDATES (GDMR_STAR_HEIGHTS * (2 * GDMR_STAR_SHIFTS + 1))
+/* A candidate whose cavity would hold more triangles than this is not taken (its star is not scored). Small, so the
+ * search's cavity fits the GPU passes' private memory beside the main cavity: lavapipe (Mesa 22.3) went wrong with
+ * a second GDMR_MAX_FOOTPRINT-sized array (walks of one point giving different answers before and after it). */
+#define GDMR_STAR_MAX_CAVITY 16u
 
 struct StarScore {
   double worst;  /* largest squared radius-edge ratio of a star triangle */

@@ -117,7 +117,7 @@ inline uint32_t gpu_pass_flags(const RefineOptions& opt) {
   return (opt.concentric_shells ? GDMR_PF_SHELLS : 0u) | (opt.regional_areas ? GDMR_PF_REGIONAL : 0u) |
          (opt.no_boundary_steiner == 1 ? GDMR_PF_NO_BOUNDARY : 0u) |
          (opt.no_boundary_steiner >= 2 ? GDMR_PF_NO_SEGMENT : 0u) | (opt.sizing ? GDMR_PF_SIZING : 0u) | (opt.graded() ? GDMR_PF_GRADED : 0u) |
-         (rule_params(opt).star_search ? GDMR_PF_STAR_SEARCH : 0u);
+         (opt.star_search_on() ? GDMR_PF_STAR_SEARCH : 0u);
 }
 
 // The rules' numbers (refine/rule_params.h, formed exactly as the serial reference forms them), the global area

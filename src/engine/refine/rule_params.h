@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "../core/refine_options.h"
-#include "../core/rules_math.h"
 
 namespace gdmr {
 
@@ -29,7 +28,7 @@ inline RuleParams rule_params(const RefineOptions& opt) {
   // the point that would make the new triangle's angle exactly theta, so rounding never leaves it poor.
   const double c = std::cos(theta);
   if (opt.off_centres && c < 1.0) r.off_constant = 0.475 * std::sqrt((1.0 + c) / (1.0 - c));
-  r.star_search = opt.star_search && r.off_constant > 0 && opt.min_angle_deg > GDMR_STAR_SEARCH_ABOVE_DEG;
+  r.star_search = opt.star_search_on();
   if (opt.diametral_lenses) {
     const double k = 2.0 * c * c - 1.0;  // cos(2 theta)
     r.lens = k * k;

@@ -142,7 +142,8 @@ class CpuBackend final : public Backend {
   }
 
   // The star of point x placed from poor triangle t (rules_math.h star_edge over its cavity's boundary); false when
-  // x cannot be placed there (beyond or on a subsegment, encroaching a splittable one, or a star turned inside out).
+  // x cannot be placed there (beyond or on a subsegment, encroaching a splittable one, a cavity past
+  // GDMR_STAR_MAX_CAVITY, or a star turned inside out).
   bool star_of(uint32_t t, Vec2 x, StarScore& s) {
     const Mesh& m = *m_;
     const Location loc = locate_from(m, t, x);
@@ -158,7 +159,8 @@ class CpuBackend final : public Backend {
     next_cavity_round();
     star_fp_.clear();
     enc_.clear();
-    cavity(m, x, seeds, ns, star_fp_, enc_, cavity_stamp_, cavity_round_, rules_.lens);
+    cavity(m, x, seeds, ns, star_fp_, enc_, cavity_stamp_, cavity_round_, rules_.lens, GDMR_STAR_MAX_CAVITY + 1);
+    if (star_fp_.size() > GDMR_STAR_MAX_CAVITY) return false;
     for (uint32_t e : enc_)
       if (splittable(e)) return false;
     s = star_begin();

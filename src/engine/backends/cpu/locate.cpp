@@ -40,7 +40,8 @@ Location locate_from(const Mesh& m, uint32_t start, Vec2 p) {
 }
 
 void cavity(const Mesh& m, Vec2 p, const uint32_t* seeds, int num_seeds, std::vector<uint32_t>& out,
-            std::vector<uint32_t>& encroached, std::vector<uint32_t>& stamp, uint32_t round, double lens) {
+            std::vector<uint32_t>& encroached, std::vector<uint32_t>& stamp, uint32_t round, double lens,
+            uint32_t bound) {
   const size_t begin = out.size();
   for (int s = 0; s < num_seeds; ++s) {
     if (stamp[seeds[s]] == round) continue;
@@ -61,7 +62,7 @@ void cavity(const Mesh& m, Vec2 p, const uint32_t* seeds, int num_seeds, std::ve
       if (stamp[u] == round) continue;
       // Bounded as the GPU passes bound it (layout.h GDMR_MAX_FOOTPRINT), so every backend selects from the same
       // footprints: a long fan of skinny triangles (guitar's first iteration) has cavities past the bound.
-      if (out.size() - begin >= GDMR_MAX_FOOTPRINT) continue;
+      if (out.size() - begin >= bound) continue;
       if (incircle(m.points[m.v(u, 0)], m.points[m.v(u, 1)], m.points[m.v(u, 2)], p) > 0) {
         stamp[u] = round;
         out.push_back(u);

@@ -21,8 +21,10 @@ Location locate_from(const Mesh& m, uint32_t start, Vec2 p);
 // that is safe). Subsegments on the cavity's boundary that p encroaches upon
 // (rules_math.h encroaches with `lens`) are appended to `encroached` as edge references. `stamp`/`round` mark
 // visited triangles.
+// `bound` replaces GDMR_MAX_FOOTPRINT where given (the star search's GDMR_STAR_MAX_CAVITY + 1).
 void cavity(const Mesh& m, Vec2 p, const uint32_t* seeds, int num_seeds, std::vector<uint32_t>& out,
-            std::vector<uint32_t>& encroached, std::vector<uint32_t>& stamp, uint32_t round, double lens);
+            std::vector<uint32_t>& encroached, std::vector<uint32_t>& stamp, uint32_t round, double lens,
+            uint32_t bound = GDMR_MAX_FOOTPRINT);
 
 // The graded order's spacing (GDMR_GRADED_RINGS in core/layout.h): appends `rings` rings of neighbouring triangles
 // to the footprint out[begin ..), breadth-first in the GPU passes' order, until the footprint holds

@@ -79,7 +79,7 @@ __device__ void classify_triangles_item(const DeviceMesh& m, const u32 t) {
   if (below_resolution(m.P(m.tv(t, 0u)), m.P(m.tv(t, 1u)), m.P(m.tv(t, 2u)), s.sh)) return;
   Cavity cav;
   double2 cc = steiner_point(m.P(m.tv(t, 0u)), m.P(m.tv(t, 1u)), m.P(m.tv(t, 2u)), m.pc.off_constant);
-  if ((m.pc.flags & GDMR_PF_STAR_SEARCH) != 0u && s.bad_angle && !s.bad_area) cc = star_search(m, cav, t, cc, s.sh);
+  if ((m.pc.flags & GDMR_PF_STAR_SEARCH) != 0u && s.bad_angle && !s.bad_area) cc = star_search(m, t, cc, s.sh);
   const bool graded = (m.pc.flags & GDMR_PF_GRADED) != 0u;
   const double priority = triangle_priority(graded, s.bad_angle, s.bad_area, s.re2, m.pc.ratio_bound2, s.sh, s.amax);
   u32 where = GDMR_NONE;

@@ -1,29 +1,57 @@
 // The star search's glue (core/rules_math.h, "Star search"): shaders/star_search.glsl, and star_of / star_search
 // in backends/cpu/cpu_backend.cpp, decision for decision, so every backend picks the same point. Each candidate
-// is located from the poor triangle, its cavity grown in `cav` and the star over the cavity's boundary scored;
-// `cav` is left to the last candidate tried (the caller grows the chosen point's cavity again).
+// is located from the poor triangle, its cavity grown and the star over the cavity's boundary scored.
 #pragma once
 #include "backends/cuda/cuda_locate.cuh"
 
 namespace gdmr::cuda {
 
 // The star of x placed from poor triangle t; false when x cannot be placed there (beyond or on a subsegment,
-// encroaching a splittable one, or a star turned inside out).
-__device__ inline bool star_of(const DeviceMesh& m, Cavity& cav, u32 t, double2 x, StarScore& s) {
+// encroaching a splittable one, a cavity past GDMR_STAR_MAX_CAVITY, or a star turned inside out). The cavity is
+// grown in Cavity::grow's visiting order into an array of its own, as shaders/star_search.glsl grows it.
+__device__ inline bool star_of(const DeviceMesh& m, u32 t, double2 x, StarScore& s) {
   s = star_begin();
   u32 where = GDMR_NONE;
   const u32 kind = locate_from(m, t, x, where);
-  if (kind == kLocOnEdge && m.e_seg(where) == GDMR_NONE)
-    cav.grow(m, x, DeviceMesh::e_tri(where), DeviceMesh::e_tri(m.e_twin(where)), m.pc.lens);
-  else if (kind == kLocInTriangle)
-    cav.grow(m, x, where, GDMR_NONE, m.pc.lens);
-  else
+  u32 fp[GDMR_STAR_MAX_CAVITY];
+  u32 n = 0u;
+  if (kind == kLocOnEdge && m.e_seg(where) == GDMR_NONE) {
+    fp[n++] = DeviceMesh::e_tri(where);
+    const u32 other = DeviceMesh::e_tri(m.e_twin(where));
+    if (other != fp[0]) fp[n++] = other;
+  } else if (kind == kLocInTriangle) {
+    fp[n++] = where;
+  } else {
     return false;
-  if (cav.encroached != GDMR_NONE) return false;
-  for (u32 k = 0u; k < cav.count; ++k)
+  }
+  for (u32 k = 0u; k < n; ++k) {
+    const u32 c = fp[k];
     for (u32 i = 0u; i < 3u; ++i) {
-      const u32 e = GDMR_EDGE_REF(cav.fp[k], i), tw = m.e_twin(e);
-      if (m.e_seg(e) == GDMR_NONE && tw != GDMR_NONE && cav.contains(DeviceMesh::e_tri(tw))) continue;
+      const u32 e = GDMR_EDGE_REF(c, i);
+      if (m.e_seg(e) != GDMR_NONE) {
+        if (splittable(m, e) && encroaches(m.P(m.e_org(e)), m.P(m.e_dst(e)), x, m.pc.lens)) return false;
+        continue;
+      }
+      const u32 tw = m.e_twin(e);
+      if (tw == GDMR_NONE) continue;
+      const u32 u = DeviceMesh::e_tri(tw);
+      bool seen = false;
+      for (u32 j = 0u; j < n; ++j) seen = seen || fp[j] == u;
+      if (seen) continue;
+      if (incircle(m.P(m.tv(u, 0u)), m.P(m.tv(u, 1u)), m.P(m.tv(u, 2u)), x) > 0) {
+        if (n == GDMR_STAR_MAX_CAVITY) return false;
+        fp[n++] = u;
+      }
+    }
+  }
+  for (u32 k = 0u; k < n; ++k)
+    for (u32 i = 0u; i < 3u; ++i) {
+      const u32 e = GDMR_EDGE_REF(fp[k], i), tw = m.e_twin(e);
+      if (m.e_seg(e) == GDMR_NONE && tw != GDMR_NONE) {
+        bool inside = false;
+        for (u32 j = 0u; j < n; ++j) inside = inside || fp[j] == DeviceMesh::e_tri(tw);
+        if (inside) continue;
+      }
       s = star_edge(s, m.P(m.e_org(e)), m.P(m.e_dst(e)), x, m.pc.ratio_bound2);
     }
   return s.ok != 0;
@@ -31,7 +59,7 @@ __device__ inline bool star_of(const DeviceMesh& m, Cavity& cav, u32 t, double2 
 
 // The off-centre `base` of poor triangle t (shape sh) unless a candidate's star is better; n = -1 is the
 // off-centre, which ends the search when its star is good.
-__device__ inline double2 star_search(const DeviceMesh& m, Cavity& cav, u32 t, double2 base, Shape sh) {
+__device__ inline double2 star_search(const DeviceMesh& m, u32 t, double2 base, Shape sh) {
   const double short2 = shortest2(sh);
   StarScore best = star_begin();
   bool have = false;
@@ -40,7 +68,7 @@ __device__ inline double2 star_search(const DeviceMesh& m, Cavity& cav, u32 t, d
     if (n == GDMR_STAR_SHIFTS) continue;  // the off-centre, tried first
     const double2 x = n < 0 ? base : star_candidate(m.P(m.tv(t, 0u)), m.P(m.tv(t, 1u)), m.P(m.tv(t, 2u)), base, n);
     StarScore sc;
-    const bool placed = star_of(m, cav, t, x, sc);
+    const bool placed = star_of(m, t, x, sc);
     if (n < 0 && placed && star_good(sc, m.pc.ratio_bound2, short2)) return base;
     if (placed && (!have || star_better(sc, best, short2))) {
       best = sc;
