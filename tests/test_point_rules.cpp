@@ -9,7 +9,7 @@
 //  * the star search above 34 degrees (rules_math.h): its candidates sample the selection region around the
 //    off-centre, it is on only above Triangle's range, -q35 ends with the bound where off-centres alone run on, and
 //    every backend picks the reference's points, bit for bit;
-//  * the non-convergence stop: a bound no rule reaches (-q36) ends with kNotConverging, bounded in size.
+//  * the non-convergence stop: a bound no rule reaches (-q40) ends with kNotConverging, bounded in size.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -115,8 +115,8 @@ TEST(PointRules, StarCandidatesSampleTheSelectionRegionAroundTheOffCentre) {
   EXPECT_GT(tried, 1000);
 }
 
-// The star scores: the scale is the shortest new edge (or the shortest edge of a poor star triangle) over the
-// poor triangle's shortest edge, capped at 1; the larger scale wins, then the smaller worst radius-edge ratio.
+// The star scores: the fewest poor star triangles win; then the scale, the shortest new edge (or the shortest edge
+// of a poor star triangle) over the poor triangle's shortest edge, capped at 1; then the smaller worst ratio.
 TEST(PointRules, StarScoresPreferTheKeptScaleThenTheBetterShape) {
   const double bound2 = 1.0 / (4.0 * std::pow(std::sin(35 * M_PI / 180), 2));
   const Vec2 u{0, 0}, v{1, 0};
@@ -127,11 +127,20 @@ TEST(PointRules, StarScoresPreferTheKeptScaleThenTheBetterShape) {
   EXPECT_FALSE(star_good(good, bound2, 1.2));  // new edges shorter than a 1.2 shortest edge: the scale shrinks
   const StarScore flat = star_edge(star_begin(), u, v, Vec2{0.5, 0.2}, bound2);  // poor, new edges ~0.54
   EXPECT_GT(flat.worst, bound2);
+  EXPECT_EQ(flat.poor, 1);
+  EXPECT_EQ(good.poor, 0);
   EXPECT_NEAR(flat.scale2, 0.29, 1e-12);
   EXPECT_TRUE(star_better(good, flat, 1.0));
   EXPECT_FALSE(star_better(flat, good, 1.0));
   const StarScore inside_out = star_edge(star_begin(), v, u, Vec2{0.5, 0.9}, bound2);  // clockwise
   EXPECT_EQ(inside_out.ok, 0);
+  // A star with no poor triangle beats one with a poor triangle even at a smaller scale.
+  const StarScore small_good = star_edge(star_begin(), u, v, Vec2{0.5, 0.9}, bound2);
+  const StarScore two = star_edge(star_edge(star_begin(), u, v, Vec2{0.5, 0.9}, bound2), Vec2{1, 0}, Vec2{3, 0.1},
+                                  Vec2{0.5, 0.9}, bound2);  // the second triangle is a sliver
+  EXPECT_EQ(two.poor, 1);
+  EXPECT_TRUE(star_better(small_good, two, 0.5));
+  EXPECT_FALSE(star_better(two, small_good, 0.5));
   // Equal (capped) scales: the better shape wins.
   const StarScore taller = star_edge(star_begin(), u, v, Vec2{0.5, 1.3}, bound2);
   EXPECT_TRUE(star_better(good, taller, 1.0));
@@ -249,18 +258,26 @@ TEST(PointRules, OffCentresMakeSmallerMeshesThanCircumcentres) {
   }
 }
 
-// -q35: off-centres alone run on without end on these (the non-convergence stop ends them); with the star search
-// they end with the bound met, the checker's verdict (docs/BENCHMARKS.md has every asset, and Triangle's counts).
-TEST(PointRules, StarSearchEndsAtQ35WhereOffCentresRunOn) {
-  for (const char* name : {"airfoil", "lake_superior", "small_angles"}) {
-    SCOPED_TRACE(name);
-    const Outcome plain = refine_asset("cpu", name, 35, true, false, true, false);
+// -q35 and -q36: off-centres alone run on without end on these (the non-convergence stop ends them; Triangle 1.6
+// does not finish -q36 on them either); with the star search they end with the bound met, the checker's verdict,
+// and at -q35 with no more triangles than Triangle's (docs/BENCHMARKS.md has every asset and bound).
+TEST(PointRules, StarSearchEndsWhereOffCentresRunOn) {
+  struct Row {
+    const char* name;
+    double q;
+    uint64_t triangle;  // Triangle 1.6's count, 0 where it does not finish
+  };
+  for (const Row& r : {Row{"airfoil", 35, 3621}, Row{"lake_superior", 35, 3636}, Row{"small_angles", 35, 530},
+                       Row{"airfoil", 36, 0}, Row{"africa_coarse", 36, 0}}) {
+    SCOPED_TRACE(std::string(r.name) + " -q" + std::to_string(r.q));
+    const Outcome plain = refine_asset("cpu", r.name, r.q, true, false, true, false);
     EXPECT_EQ(plain.report.stop, StopReason::kNotConverging) << plain.report.stop_message;
-    const Outcome star = refine_asset("cpu", name, 35);
+    const Outcome star = refine_asset("cpu", r.name, r.q);
     EXPECT_EQ(star.report.stop, StopReason::kConverged) << star.report.stop_message;
     EXPECT_EQ(star.report.final.poor, 0u);
     EXPECT_TRUE(star.check.ok) << star.check.summary();
-    std::printf("[ point rules ] %-14s -q35: star search %llu triangles in %llu iterations\n", name,
+    if (r.triangle) EXPECT_LE(star.triangles, r.triangle);
+    std::printf("[ point rules ] %-14s -q%g: star search %llu triangles in %llu iterations\n", r.name, r.q,
                 static_cast<unsigned long long>(star.triangles), static_cast<unsigned long long>(star.report.iterations));
   }
 }
@@ -282,20 +299,21 @@ TEST_P(PointRulesOnBackends, Q34EndsWithTheBound) {
   }
 }
 
-// -q35 with the star search ends with the bound on every backend, with the reference's mesh bit for bit (each
-// candidate's cavity and star are the same decisions in C++, GLSL and CUDA).
-TEST_P(PointRulesOnBackends, Q35EndsWithTheBoundAndTheReferenceMesh) {
-  for (const char* name : {"key", "plate_with_hole", "airfoil", "guitar", "small_angles"}) {
-    SCOPED_TRACE(name);
-    const Outcome o = refine_asset(GetParam(), name, 35);
-    EXPECT_EQ(o.report.stop, StopReason::kConverged) << o.report.stop_message;
-    EXPECT_TRUE(o.check.ok) << o.check.summary();
-    if (GetParam() == "cpu") continue;
-    const Outcome ref = refine_asset("cpu", name, 35);
-    EXPECT_EQ(o.report.iterations, ref.report.iterations);
-    EXPECT_TRUE(o.points == ref.points) << o.points.size() << " vs " << ref.points.size() << " vertices";
-    EXPECT_TRUE(o.tri_v == ref.tri_v);
-  }
+// -q35 and -q37 with the star search end with the bound on every backend, with the reference's mesh bit for bit
+// (each candidate's cavity and star are the same decisions in C++, GLSL and CUDA).
+TEST_P(PointRulesOnBackends, Q35AndQ37EndWithTheBoundAndTheReferenceMesh) {
+  for (const char* name : {"key", "plate_with_hole", "airfoil", "guitar", "small_angles"})
+    for (double q : {35.0, 37.0}) {
+      SCOPED_TRACE(std::string(name) + " -q" + std::to_string(q));
+      const Outcome o = refine_asset(GetParam(), name, q);
+      EXPECT_EQ(o.report.stop, StopReason::kConverged) << o.report.stop_message;
+      EXPECT_TRUE(o.check.ok) << o.check.summary();
+      if (GetParam() == "cpu") continue;
+      const Outcome ref = refine_asset("cpu", name, q);
+      EXPECT_EQ(o.report.iterations, ref.report.iterations);
+      EXPECT_TRUE(o.points == ref.points) << o.points.size() << " vs " << ref.points.size() << " vertices";
+      EXPECT_TRUE(o.tri_v == ref.tri_v);
+    }
 }
 
 // Every backend makes the reference's mesh, bit for bit, in both orders: guitar's first iterations have cavities
@@ -315,9 +333,10 @@ TEST_P(PointRulesOnBackends, MeshesAreBitIdenticalToTheReferenceInBothOrders) {
       }
 }
 
-// -q36 is beyond what these inputs allow (Triangle 1.6 does not finish either): the run stops by itself.
+// -q40 is beyond what this input allows with any rule here (the star search ends up to -q37 on every shared asset;
+// Triangle 1.6 stops ending at -q35-36): the run stops by itself.
 TEST_P(PointRulesOnBackends, AnUnreachableBoundStopsAsNotConverging) {
-  const Outcome o = refine_asset(GetParam(), "africa_coarse", 36, true, false);
+  const Outcome o = refine_asset(GetParam(), "africa_coarse", 40, true, false);
   EXPECT_EQ(o.report.stop, StopReason::kNotConverging);
   EXPECT_NE(o.report.stop_message.find("not converging"), std::string::npos) << o.report.stop_message;
   EXPECT_GT(o.report.final.poor, 0u);

@@ -153,12 +153,14 @@ GDMR_FN GDMR_REAL2 steiner_point(GDMR_REAL2 a, GDMR_REAL2 b, GDMR_REAL2 c, doubl
  * triangles joining the point to its cavity's boundary) or an edge shorter than the triangle's shortest edge pq,
  * the point is chosen among GDMR_STAR_CANDIDATES points instead: GDMR_STAR_HEIGHTS heights on pq's bisector, from
  * the off-centre's down to 7/8 |pq| (where, on the bisector, the new edges to p and q are still |pq| long), each
- * with GDMR_STAR_SHIFTS shifts of |pq| / 8 either side along pq. Each candidate's star is scored (star_edge): its
- * scale, the shortest new edge and the shortest edge of every poor star triangle, relative to |pq| and capped at
- * 1, and its worst radius-edge ratio; the largest scale wins, then the smallest worst ratio (star_better). Keeping
- * the scale at |pq| is what stops the cascade of ever smaller triangles that makes refinement run forever at
- * 35-36 degrees: a search in the spirit of Erten and Üngör's locally optimal Steiner points (a sampled selection
- * region instead of their closed-form one). */
+ * with GDMR_STAR_SHIFTS shifts of |pq| / 8 either side along pq. Each candidate's star is scored (star_edge): the
+ * number of poor star triangles, its scale (the shortest new edge and the shortest edge of every poor star
+ * triangle, relative to |pq| and capped at 1) and its worst radius-edge ratio; the fewest poor star triangles win,
+ * then the largest scale, then the smallest worst ratio (star_better). An off-centre fixes its own triangle but
+ * leaves poor ones in its star, whose points do the same a little smaller: that cascade is what makes refinement
+ * run forever at 35-37 degrees, and choosing the point that leaves the fewest, without shrinking the scale, ends
+ * it. A search in the spirit of Erten and Üngör's locally optimal Steiner points (a sampled selection region
+ * instead of their closed-form one). */
 #define GDMR_STAR_SEARCH_ABOVE_DEG 34.0
 #define GDMR_STAR_HEIGHTS 6
 #define GDMR_STAR_SHIFTS 2
@@ -171,6 +173,7 @@ GDMR_FN GDMR_REAL2 steiner_point(GDMR_REAL2 a, GDMR_REAL2 b, GDMR_REAL2 c, doubl
 struct StarScore {
   double worst;  /* largest squared radius-edge ratio of a star triangle */
   double scale2; /* smallest squared new edge, or shortest edge of a poor star triangle */
+  int poor;      /* poor star triangles */
   int ok;        /* 1: every star triangle counter-clockwise (and, by the caller, the point placeable) */
 };
 
@@ -178,6 +181,7 @@ GDMR_FN StarScore star_begin() {
   StarScore s;
   s.worst = 0.0;
   s.scale2 = GDMR_K_HUGE;
+  s.poor = 0;
   s.ok = 1;
   return s;
 }
@@ -191,7 +195,10 @@ GDMR_FN StarScore star_edge(StarScore s, GDMR_REAL2 u, GDMR_REAL2 v, GDMR_REAL2 
   }
   double re2 = radius_edge2(sh);
   double e2 = GDMR_MIN(sh.l1, sh.l2); /* the new edges v -> x and x -> u */
-  if (re2 > ratio_bound2) e2 = GDMR_MIN(e2, shortest2(sh));
+  if (re2 > ratio_bound2) {
+    e2 = GDMR_MIN(e2, shortest2(sh));
+    s.poor = s.poor + 1;
+  }
   s.scale2 = GDMR_MIN(s.scale2, e2);
   s.worst = GDMR_MAX(s.worst, re2);
   return s;
@@ -203,10 +210,13 @@ GDMR_FN double star_scale(StarScore s, double short2) {
   return GDMR_MIN(r, GDMR_K_ONE);
 }
 
-/* Is candidate score c better than the best so far, b (both placeable)? */
+/* Is candidate score c better than the best so far, b (both placeable)? Fewer poor star triangles (each is
+ * refined again later), then the larger scale, then the smaller worst ratio. */
 GDMR_FN bool star_better(StarScore c, StarScore b, double short2) {
   double sc = star_scale(c, short2), sb = star_scale(b, short2);
-  return sc > sb || (sc == sb && c.worst < b.worst);
+  if (c.poor != b.poor) return c.poor < b.poor;
+  if (sc != sb) return sc > sb;
+  return c.worst < b.worst;
 }
 
 /* Does the off-centre need no search: its star is all good and keeps the scale? */
