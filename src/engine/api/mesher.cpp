@@ -21,9 +21,9 @@ Mesher::Mesher(Pslg input, const MeshOptions& opt) : Mesher(MeshSource::from_psl
 
 Mesher::Mesher(MeshSource source, const MeshOptions& opt) : p_(std::make_unique<Pipeline>(opt)) {
   // The CLI says this about -q in its own words (api/triangle_switches.cpp); a library call names the field.
-  if (opt.min_angle_deg > 35)
+  if (opt.min_angle_deg > 37)
     option_warnings_.push_back("min_angle_deg " + num(opt.min_angle_deg) +
-                               ": minimum angles above about 35 degrees may keep refinement from ending; "
+                               ": minimum angles above about 37 degrees may keep refinement from ending; "
                                "max_steiner or max_iterations puts a limit on it");
   p_->read(std::move(source));
   p_->triangulate();

@@ -85,8 +85,8 @@ void parse_triangle_switches(const std::string& w, const std::string& word, Tria
           o.min_angle_deg = to_double(n, "-q (minimum angle in degrees)");
           if (o.min_angle_deg < 0 || o.min_angle_deg >= 60)
             throw OptionError("-q" + n + ": the minimum angle must be at least 0 and below 60 degrees");
-          if (o.min_angle_deg > 35)
-            o.notes.push_back("-q" + n + ": minimum angles above about 35 degrees may keep refinement from ending; "
+          if (o.min_angle_deg > 37)
+            o.notes.push_back("-q" + n + ": minimum angles above about 37 degrees may keep refinement from ending; "
                               "-S or --max-iterations puts a limit on it");
         }
         break;
