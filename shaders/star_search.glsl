@@ -62,9 +62,10 @@ dvec2 star_search(uint t, dvec2 base, Shape sh) {
   StarScore best = star_begin();
   bool have = false;
   dvec2 point = base;
+  dvec2 a = P(tv(t, 0u)), b = P(tv(t, 1u)), c = P(tv(t, 2u));
   for (int n = -1; n < GDMR_STAR_CANDIDATES; ++n) {
     if (n == GDMR_STAR_SHIFTS) continue; /* the off-centre, tried first */
-    dvec2 x = n < 0 ? base : star_candidate(P(tv(t, 0u)), P(tv(t, 1u)), P(tv(t, 2u)), base, n);
+    dvec2 x = n < 0 ? base : star_candidate(a, b, c, base, n);
     StarScore sc;
     bool placed = star_of(t, x, sc);
     if (n < 0 && placed && star_good(sc, pc.ratio_bound2, short2)) return base;

@@ -30,7 +30,8 @@ struct PassCase {
   int warmup_iterations;  // serial iterations before the passes are compared (an intermediate mesh)
 };
 
-// The six intermediate meshes (africa_coarse at -q35: the star search of rules_math.h) every GPU backend's passes are compared on.
+// The six intermediate meshes every GPU backend's passes are compared on (guitar at -q35: the star search of
+// rules_math.h).
 inline std::vector<PassCase> pass_cases() {
   return {PassCase{"key.poly", 30, -1, 3}, PassCase{"lake_superior_coarse.poly", 30, 20, 4},
           PassCase{"plate_with_hole.poly", 33, 0.01, 5}, PassCase{"small_angles.poly", 25, 0.5, 6},

@@ -315,7 +315,8 @@ Long options:
   --check             check the mesh (Delaunay, conformity, requested bounds); exit 3 if it fails
   --no-shells         split segments at midpoints only (no concentric shells at small input angles)
   --circumcentres     insert plain circumcentres of poor triangles (the seed paper's rule) instead of off-centres
-  --no-star-search    above -q34, keep the off-centre instead of searching for a point whose star keeps the scale
+  --no-star-search    above -q34, keep the off-centre instead of searching for the point that leaves the fewest
+                      poor triangles around it
   --diametral-circles a subsegment is encroached inside its diametral circle (default with -q: its diametral lens)
   --worst-first       with -q and no area bound, take the worst triangles first (default there: the shortest
                       edge first, the iteration's points kept two triangles apart, as Triangle's order grades)

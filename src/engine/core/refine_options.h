@@ -21,7 +21,8 @@ struct RefineOptions {
   // (default), or the plain circumcentre (--circumcentres, the seed paper's rule).
   bool off_centres = true;
   // Above GDMR_STAR_SEARCH_ABOVE_DEG (34 degrees, where Triangle's off-centres stop terminating), with off-centres:
-  // the point is searched among candidates whose stars keep the scale (rules_math.h, "Star search");
+  // the point is searched among candidates for the one whose star leaves the fewest poor triangles without
+  // shrinking the scale (rules_math.h, "Star search");
   // false (--no-star-search): the off-centre at every bound.
   bool star_search = true;
   // With -q, a subsegment is encroached only by a point inside its diametral lens (Shewchuk's; Triangle's default

@@ -141,7 +141,8 @@ void write_stats_json(const std::string& path, const Mesh& m, const RefineReport
   j.begin("options");
   j.boolean("quality", o.quality).real("min_angle_deg", o.min_angle_deg).real("max_area", o.max_area);
   j.boolean("regional_areas", o.regional_areas).boolean("concentric_shells", o.concentric_shells);
-  j.boolean("off_centres", o.off_centres).boolean("star_search", o.star_search_on()).boolean("diametral_lenses", o.diametral_lenses);
+  j.boolean("off_centres", o.off_centres).boolean("star_search", o.star_search_on());
+  j.boolean("diametral_lenses", o.diametral_lenses);
   j.boolean("graded_order", o.graded());
   j.real("shell_angle_deg", o.shell_angle_deg).integer("no_boundary_steiner", o.no_boundary_steiner);
   j.integer("max_steiner", o.max_steiner).integer("max_iterations", o.max_iterations);

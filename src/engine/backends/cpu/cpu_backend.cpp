@@ -2,8 +2,6 @@
 // counterpart and the oracle the GPU passes are tested against.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "backends/cpu/locate.h"
 #include "core/geometry.h"

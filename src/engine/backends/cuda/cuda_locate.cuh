@@ -77,8 +77,10 @@ struct Cavity {
     if (count < GDMR_MAX_FOOTPRINT && !contains(t)) fp[count++] = t;
   }
 
-  // lens: encroachment's lens for p (m.pc.lens, or 0 for the point of a triangle that is too large).
-  __device__ void grow(const DeviceMesh& m, double2 p, u32 seed0, u32 seed1, double lens) {
+  // lens: encroachment's lens for p (m.pc.lens, or 0 for the point of a triangle that is too large); bound: at
+  // most this many triangles (the star search's GDMR_STAR_MAX_CAVITY + 1, as backends/cpu/locate.cpp's cavity).
+  __device__ void grow(const DeviceMesh& m, double2 p, u32 seed0, u32 seed1, double lens,
+                       u32 bound = GDMR_MAX_FOOTPRINT) {
     count = 0u;
     encroached = GDMR_NONE;
     add(seed0);
@@ -96,7 +98,7 @@ struct Cavity {
         if (tw == GDMR_NONE) continue;
         const u32 u = DeviceMesh::e_tri(tw);
         if (contains(u)) continue;
-        if (count < GDMR_MAX_FOOTPRINT && incircle(m.P(m.tv(u, 0u)), m.P(m.tv(u, 1u)), m.P(m.tv(u, 2u)), p) > 0)
+        if (count < bound && incircle(m.P(m.tv(u, 0u)), m.P(m.tv(u, 1u)), m.P(m.tv(u, 2u)), p) > 0)
           fp[count++] = u;
       }
     }

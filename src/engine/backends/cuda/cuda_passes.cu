@@ -77,7 +77,6 @@ __device__ void classify_triangles_item(const DeviceMesh& m, const u32 t) {
   const TriStatus s = triangle_status(m, t);
   if (s.status != kTriPoor) return;
   if (below_resolution(m.P(m.tv(t, 0u)), m.P(m.tv(t, 1u)), m.P(m.tv(t, 2u)), s.sh)) return;
-  Cavity cav;
   double2 cc = steiner_point(m.P(m.tv(t, 0u)), m.P(m.tv(t, 1u)), m.P(m.tv(t, 2u)), m.pc.off_constant);
   if ((m.pc.flags & GDMR_PF_STAR_SEARCH) != 0u && s.bad_angle && !s.bad_area) cc = star_search(m, t, cc, s.sh);
   const bool graded = (m.pc.flags & GDMR_PF_GRADED) != 0u;
@@ -85,6 +84,7 @@ __device__ void classify_triangles_item(const DeviceMesh& m, const u32 t) {
   u32 where = GDMR_NONE;
   const u32 kind = locate_from(m, t, cc, where);
   if (kind == kLocLost || kind == kLocOnVertex) return;
+  Cavity cav;
   if (kind == kLocBlocked || (kind == kLocOnEdge && m.e_seg(where) != GDMR_NONE)) {
     // The circumcentre lies beyond (or on) a subsegment: split that instead.
     atomicAdd(&m.counters[GDMR_CNT_REJECTED], 1u);

@@ -8,50 +8,23 @@ namespace gdmr::cuda {
 
 // The star of x placed from poor triangle t; false when x cannot be placed there (beyond or on a subsegment,
 // encroaching a splittable one, a cavity past GDMR_STAR_MAX_CAVITY, or a star turned inside out). The cavity is
-// grown in Cavity::grow's visiting order into an array of its own, as shaders/star_search.glsl grows it.
+// grown by Cavity::grow bounded at one more than GDMR_STAR_MAX_CAVITY, as the serial reference grows it.
 __device__ inline bool star_of(const DeviceMesh& m, u32 t, double2 x, StarScore& s) {
   s = star_begin();
   u32 where = GDMR_NONE;
   const u32 kind = locate_from(m, t, x, where);
-  u32 fp[GDMR_STAR_MAX_CAVITY];
-  u32 n = 0u;
-  if (kind == kLocOnEdge && m.e_seg(where) == GDMR_NONE) {
-    fp[n++] = DeviceMesh::e_tri(where);
-    const u32 other = DeviceMesh::e_tri(m.e_twin(where));
-    if (other != fp[0]) fp[n++] = other;
-  } else if (kind == kLocInTriangle) {
-    fp[n++] = where;
-  } else {
+  Cavity cav;
+  if (kind == kLocOnEdge && m.e_seg(where) == GDMR_NONE)
+    cav.grow(m, x, DeviceMesh::e_tri(where), DeviceMesh::e_tri(m.e_twin(where)), m.pc.lens, GDMR_STAR_MAX_CAVITY + 1u);
+  else if (kind == kLocInTriangle)
+    cav.grow(m, x, where, GDMR_NONE, m.pc.lens, GDMR_STAR_MAX_CAVITY + 1u);
+  else
     return false;
-  }
-  for (u32 k = 0u; k < n; ++k) {
-    const u32 c = fp[k];
+  if (cav.count > GDMR_STAR_MAX_CAVITY || cav.encroached != GDMR_NONE) return false;
+  for (u32 k = 0u; k < cav.count; ++k)
     for (u32 i = 0u; i < 3u; ++i) {
-      const u32 e = GDMR_EDGE_REF(c, i);
-      if (m.e_seg(e) != GDMR_NONE) {
-        if (splittable(m, e) && encroaches(m.P(m.e_org(e)), m.P(m.e_dst(e)), x, m.pc.lens)) return false;
-        continue;
-      }
-      const u32 tw = m.e_twin(e);
-      if (tw == GDMR_NONE) continue;
-      const u32 u = DeviceMesh::e_tri(tw);
-      bool seen = false;
-      for (u32 j = 0u; j < n; ++j) seen = seen || fp[j] == u;
-      if (seen) continue;
-      if (incircle(m.P(m.tv(u, 0u)), m.P(m.tv(u, 1u)), m.P(m.tv(u, 2u)), x) > 0) {
-        if (n == GDMR_STAR_MAX_CAVITY) return false;
-        fp[n++] = u;
-      }
-    }
-  }
-  for (u32 k = 0u; k < n; ++k)
-    for (u32 i = 0u; i < 3u; ++i) {
-      const u32 e = GDMR_EDGE_REF(fp[k], i), tw = m.e_twin(e);
-      if (m.e_seg(e) == GDMR_NONE && tw != GDMR_NONE) {
-        bool inside = false;
-        for (u32 j = 0u; j < n; ++j) inside = inside || fp[j] == DeviceMesh::e_tri(tw);
-        if (inside) continue;
-      }
+      const u32 e = GDMR_EDGE_REF(cav.fp[k], i), tw = m.e_twin(e);
+      if (m.e_seg(e) == GDMR_NONE && tw != GDMR_NONE && cav.contains(DeviceMesh::e_tri(tw))) continue;
       s = star_edge(s, m.P(m.e_org(e)), m.P(m.e_dst(e)), x, m.pc.ratio_bound2);
     }
   return s.ok != 0;
@@ -64,9 +37,10 @@ __device__ inline double2 star_search(const DeviceMesh& m, u32 t, double2 base, 
   StarScore best = star_begin();
   bool have = false;
   double2 point = base;
+  const double2 a = m.P(m.tv(t, 0u)), b = m.P(m.tv(t, 1u)), c = m.P(m.tv(t, 2u));
   for (int n = -1; n < GDMR_STAR_CANDIDATES; ++n) {
     if (n == GDMR_STAR_SHIFTS) continue;  // the off-centre, tried first
-    const double2 x = n < 0 ? base : star_candidate(m.P(m.tv(t, 0u)), m.P(m.tv(t, 1u)), m.P(m.tv(t, 2u)), base, n);
+    const double2 x = n < 0 ? base : star_candidate(a, b, c, base, n);
     StarScore sc;
     const bool placed = star_of(m, t, x, sc);
     if (n < 0 && placed && star_good(sc, m.pc.ratio_bound2, short2)) return base;
