@@ -43,11 +43,12 @@ rule $e/core "core/"
 rule $e/io "core/ io/"
 rule $e/triangulate "core/ io/ triangulate/"
 rule $e/refine "core/ refine/"
+rule $e/coarsen "core/ refine/ coarsen/"
 rule $e/check "core/ refine/ check/"
 rule $e/backends/cpu "core/ refine/ backends/cpu/"
 rule $e/backends/vulkan "core/ refine/ backends/vulkan/"
 rule $e/backends/cuda "core/ refine/ backends/cuda/"
-rule $e/api "core/ io/ triangulate/ refine/ check/ backends/ api/"
+rule $e/api "core/ io/ triangulate/ refine/ coarsen/ check/ backends/ api/"
 # The CLI parses arguments, prints progress and the summary and picks writers; the pipeline itself is the API's
 # (api/pipeline.h, the stages gdmr::Mesher runs), so nothing here includes refine/ or triangulate/.
 rule src/cli "api/ core/ io/ check/"

@@ -147,9 +147,12 @@ TEST(Api, SteppingGivesTheSameMeshAsRunningAndTheCallbackSeesEveryIteration) {
   EXPECT_EQ(a.vertices, b.vertices);
   EXPECT_EQ(a.triangles, b.triangles);
   EXPECT_EQ(a.segments, b.segments);
-  // The CLI's summary for the same run (docs/CLI.md): 99 triangles, 80 vertices.
-  EXPECT_EQ(a.num_triangles(), 99u);
-  EXPECT_EQ(a.num_vertices(), 80u);
+  // The CLI's summary for the same run (docs/CLI.md): 99 triangles refined, 91 after the coarsening, 76 vertices.
+  EXPECT_EQ(rep.per_iteration.back().triangles, 99u);
+  EXPECT_EQ(rep.coarsen.triangles_before, 99u);
+  EXPECT_EQ(a.num_triangles(), 91u);
+  EXPECT_EQ(a.num_vertices(), 76u);
+  EXPECT_EQ(stepped.report().coarsen.triangles_after, 91u);
   EXPECT_TRUE(ran.check().ok) << ran.check().summary();
 }
 

@@ -127,10 +127,13 @@ class StepAndObserve(unittest.TestCase):
         seen = []
         ran = gdmr.refine(key, min_angle=30, backend="cpu", progress=lambda it: seen.append(it["triangles"]))
         self.assertEqual(len(seen), steps)
-        self.assertEqual(seen[-1], len(ran.triangles))
+        # The last iteration's mesh is the one the coarsening starts from; it ends with the result's.
+        coarsen = ran.stats["coarsen"]
+        self.assertEqual((seen[-1], coarsen["triangles_after"]), (coarsen["triangles_before"], len(ran.triangles)))
         np.testing.assert_array_equal(stepped.result().triangles, ran.triangles)
-        # docs/CLI.md's summary of gdmr -pq30 assets/key.poly: 11 iterations, 99 triangles, 80 vertices.
-        self.assertEqual((steps, len(ran.triangles), len(ran.vertices)), (11, 99, 80))
+        # docs/CLI.md's summary of gdmr -pq30 assets/key.poly: 11 iterations, 99 triangles refined, coarsened to
+        # 91 triangles and 76 vertices.
+        self.assertEqual((steps, seen[-1], len(ran.triangles), len(ran.vertices)), (11, 99, 91, 76))
 
     def test_returning_false_stops_the_run(self):
         m = gdmr.Mesher(SQUARE, SQUARE_SEGMENTS, HOLE, min_angle=30, max_area=0.001, backend="cpu")

@@ -158,6 +158,14 @@ int run_job(const CliOptions& o, std::ostream& out, std::ostream& err) {
     say(out, talk, "refine",
         p.backend().name() + " backend, " + describe_stop(report, ropt, bounds_hold) + ", " +
             format_seconds(s_refine));
+    const CoarsenReport& c = report.coarsen;
+    if (c.ran)
+      say(out, talk, "coarsen",
+          plural(c.removed + c.collapsed, "Steiner point", "Steiner points") + " fewer (" +
+              plural(c.removed, "removed", "removed") + ", " + plural(c.collapsed, "pair", "pairs") +
+              " collapsed into one), " + std::to_string(c.triangles_before) + " -> " +
+              plural(c.triangles_after, "triangle", "triangles") + ", every bound kept, " +
+              format_seconds(c.seconds));
     stopped_early = stopped_before_bounds(report, ropt);
     if (stopped_early && o.partial)
       say(out, talk, "note", "the mesh so far is written (--partial), marked as not meeting the requested bounds");
@@ -261,7 +269,8 @@ int run_job(const CliOptions& o, std::ostream& out, std::ostream& err) {
     say(out, true, "output", list.empty() ? "(no files: -N -E -P)" : list);
     say(out, true, "time",
         "read " + format_seconds(s_read) + ", triangulate " + format_seconds(s_tri) + ", refine " +
-            format_seconds(s_refine) + ", write " + format_seconds(s_write) + ", total " +
+            format_seconds(s_refine) +
+            (report.coarsen.ran ? ", coarsen " + format_seconds(report.coarsen.seconds) : std::string()) + ", write " + format_seconds(s_write) + ", total " +
             format_seconds(since(t_start)));
     if (o.verbose >= 1) {
       if (o.refines()) {

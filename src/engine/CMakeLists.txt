@@ -3,10 +3,11 @@
 #   io/          readers and writers of file formats (know no algorithm)
 #   triangulate/ the initial (constrained or conforming) Delaunay triangulation, via CGAL
 #   refine/      the driver loop, the backend interface, the host MIS
+#   coarsen/     after refinement: removes the Steiner points the bounds do not need
 #   check/       the mesh checker and quality statistics
 #   backends/    one folder per backend (cpu = the serial reference)
 file(GLOB_RECURSE GDMR_ENGINE_SOURCES CONFIGURE_DEPENDS
-  core/*.cpp io/*.cpp triangulate/*.cpp refine/*.cpp check/*.cpp backends/cpu/*.cpp)
+  core/*.cpp io/*.cpp triangulate/*.cpp refine/*.cpp coarsen/*.cpp check/*.cpp backends/cpu/*.cpp)
 add_library(gdmr_engine STATIC ${GDMR_ENGINE_SOURCES})
 # In the tree every source includes "core/mesh.h" through this folder. Installed, the headers keep this layout
 # under include/gdmr (cmake/Install.cmake) and consumers get include/ alone: they write <gdmr/gdmr.h>, no generic

@@ -101,6 +101,12 @@ Keywords parse_keywords(const char* fn, const py::kwargs& kw, bool run_keywords)
       o.off_centres = keyword<bool>(fn, key, value, "True or False");
     } else if (key == "star_search") {
       o.star_search = keyword<bool>(fn, key, value, "True or False");
+    } else if (key == "coarsen") {
+      if (py::isinstance<py::str>(value) && value.cast<std::string>() == "auto")
+        o.coarsen = RefineOptions::Coarsen::kAuto;
+      else
+        o.coarsen = keyword<bool>(fn, key, value, "True, False or 'auto'") ? RefineOptions::Coarsen::kOn
+                                                                           : RefineOptions::Coarsen::kOff;
     } else if (key == "graded_order") {
       o.graded_order = keyword<bool>(fn, key, value, "True or False");
     } else if (key == "diametral_lenses") {
@@ -189,6 +195,8 @@ Options (keywords; all optional):
   shells=True            False: split segments at midpoints only (--no-shells)
   off_centres=True       False: plain circumcentres of poor triangles (--circumcentres)
   star_search=True       False: no star search above 34 degrees (--no-star-search)
+  coarsen='auto'         True: remove the Steiner points the bounds do not need with any bounds (--coarsen);
+                         False: keep them all (--no-coarsen); 'auto': with an angle bound alone
   diametral_lenses=True  False: encroachment by diametral circles (--diametral-circles)
   graded_order=True      False: worst triangles first even without an area bound (--worst-first)
   no_steiner_on_segments=0  1: no Steiner points on boundary segments (-Y); 2: on any segment (-YY)

@@ -78,6 +78,15 @@ py::dict stats_dict(const MeshStats& s) {
   d["seconds_select"] = r.seconds_select;
   d["seconds_insert"] = r.seconds_insert;
   d["seconds_flip"] = r.seconds_flip;
+  py::dict c;  // coarsen/coarsen.h: the Steiner points removed once the bounds held
+  c["ran"] = r.coarsen.ran;
+  c["removed"] = r.coarsen.removed;
+  c["collapsed"] = r.coarsen.collapsed;
+  c["triangles_before"] = r.coarsen.triangles_before;
+  c["triangles_after"] = r.coarsen.triangles_after;
+  c["sweeps"] = r.coarsen.sweeps;
+  c["seconds"] = r.coarsen.seconds;
+  d["coarsen"] = c;
   d["warnings"] = s.warnings;
   py::list per;
   for (const IterationStats& it : r.per_iteration) per.append(iteration_dict(it));

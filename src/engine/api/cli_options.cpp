@@ -208,6 +208,9 @@ CliOptions parse_command_line(const std::vector<std::string>& args) {
       } else if (name == "no-star-search") {
         no_value();
         o.star_search = false;
+      } else if (name == "coarsen" || name == "no-coarsen") {
+        no_value();
+        o.coarsen = name == "coarsen" ? RefineOptions::Coarsen::kOn : RefineOptions::Coarsen::kOff;
       } else if (name == "worst-first") {
         no_value();
         o.graded_order = false;
@@ -317,6 +320,9 @@ Long options:
   --circumcentres     insert plain circumcentres of poor triangles (the seed paper's rule) instead of off-centres
   --no-star-search    above -q34, keep the off-centre instead of searching for the point that leaves the fewest
                       poor triangles around it
+  --no-coarsen        keep every Steiner point refinement inserted (default with -q alone: once the bounds hold,
+                      remove the points they do not need, which leaves a quarter to a half fewer triangles)
+  --coarsen           coarsen also with area bounds or a sizing field (serial on the host: slower on large meshes)
   --diametral-circles a subsegment is encroached inside its diametral circle (default with -q: its diametral lens)
   --worst-first       with -q and no area bound, take the worst triangles first (default there: the shortest
                       edge first, the iteration's points kept two triangles apart, as Triangle's order grades)

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "../core/refine_options.h"
+
 namespace gdmr {
 
 // A mistake on the command line (exit status 2). The message is complete and printed as "gdmr: <message>".
@@ -60,6 +62,7 @@ struct CliOptions {
   bool concentric_shells = true;  // --no-shells clears it
   bool off_centres = true;        // --circumcentres clears it
   bool star_search = true;        // --no-star-search clears it
+  RefineOptions::Coarsen coarsen = RefineOptions::Coarsen::kAuto;  // --coarsen / --no-coarsen
   bool diametral_lenses = true;   // --diametral-circles clears it (and -D)
   bool graded_order = true;       // --worst-first clears it
   bool device_mis = false;        // --mis device

@@ -62,6 +62,8 @@ RefineOptions refine_options(const MeshOptions& o) {
   r.concentric_shells = o.concentric_shells;
   r.off_centres = o.off_centres;
   r.star_search = o.star_search;
+  r.coarsen = o.coarsen;
+  r.conforming = o.conforming;
   r.graded_order = o.graded_order;
   r.diametral_lenses = o.diametral_lenses && !o.conforming;  // -D: every diametral circle empty
   r.no_boundary_steiner = o.no_steiner_on_segments;
@@ -87,6 +89,7 @@ MeshOptions mesh_options_from(const CliOptions& c) {
   m.concentric_shells = c.concentric_shells;
   m.off_centres = c.off_centres;
   m.star_search = c.star_search;
+  m.coarsen = c.coarsen;
   m.diametral_lenses = c.diametral_lenses;
   m.graded_order = c.graded_order;
   m.no_steiner_on_segments = c.no_boundary_steiner;

@@ -48,6 +48,7 @@ struct MeshOptions {
   bool concentric_shells = true;  // false: split segments at midpoints only (--no-shells)
   bool off_centres = true;        // false: plain circumcentres of poor triangles (--circumcentres)
   bool star_search = true;        // false: no star search above 34 degrees (--no-star-search)
+  RefineOptions::Coarsen coarsen = RefineOptions::Coarsen::kAuto;  // (--coarsen, --no-coarsen; coarsen/coarsen.h)
   bool diametral_lenses = true;   // false: encroachment by diametral circles (--diametral-circles; always with -D)
   bool graded_order = true;       // false: worst triangles first even without an area bound (--worst-first)
   int no_steiner_on_segments = 0; // 1: none on boundary segments (-Y); 2: none on any segment (-YY)

@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "api/backend_select.h"
+#include "coarsen/coarsen.h"
 #include "core/refine_report.h"
 #include "io/poly_reader.h"
 #include "io/pslg_validate.h"
@@ -151,8 +152,17 @@ void Pipeline::start_refinement() {
 void Pipeline::finish() {
   if (finished_ || !refiner_ || !refiner_->done()) return;
   refiner_->run();  // returns at once: it only fetches the final mesh
+  finished_refinement();
+}
+
+void Pipeline::finished_refinement() {
   finished_ = true;
-  seconds_refine_ = since(refine_start_);
+  report_ = refiner_->report();
+  seconds_refine_ = since(refine_start_);  // the coarsening has its own time (CoarsenReport::seconds)
+  if (meets_bounds(report_) && ropt_.coarsen_on()) {
+    report_.coarsen = coarsen(init_.mesh, ropt_, &report_.final);
+    report_.exempt_triangles = report_.final.exempt;
+  }
 }
 
 bool Pipeline::step() {
@@ -169,13 +179,15 @@ const RefineReport& Pipeline::run(const Progress& progress) {
   if (!refiner_) return no_refinement_;
   if (!finished_) {
     refiner_->run(progress);
-    finished_ = true;
-    seconds_refine_ = since(refine_start_);
+    finished_refinement();
   }
-  return refiner_->report();
+  return report_;
 }
 
-const RefineReport& Pipeline::report() const { return refiner_ ? refiner_->report() : no_refinement_; }
+const RefineReport& Pipeline::report() const {
+  if (!refiner_) return no_refinement_;
+  return finished_ ? report_ : refiner_->report();
+}
 
 double Pipeline::seconds_refine() const {
   if (refiner_ && !finished_) return since(refine_start_);
@@ -206,7 +218,7 @@ CheckOptions Pipeline::check_options() const {
   c.expected_area = init_.domain_area;
   c.conforming = opt_.conforming && opt_.no_steiner_on_segments == 0;
   // Refinement that stopped early, or converged with triangles it could not fix, promises no bounds.
-  const bool bounds_hold = refiner_ && refiner_->done() && meets_bounds(refiner_->report());
+  const bool bounds_hold = refiner_ && refiner_->done() && meets_bounds(report());
   if (bounds_hold && opt_.no_steiner_on_segments == 0) {
     if (ropt_.quality) {
       c.min_angle_deg = ropt_.min_angle_deg;

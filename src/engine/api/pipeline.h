@@ -8,7 +8,8 @@
 //   p.triangulate();             // the initial triangulation (or the existing mesh, made constrained Delaunay)
 //   p.build_sizing();            // the --size-* field over the initial mesh
 //   p.start_refinement();        // the Refiner, when opt.refines() (uploads the mesh to a GPU backend)
-//   p.run(progress);             // or step() one iteration at a time
+//   p.run(progress);             // or step() one iteration at a time; once the bounds hold, the coarsening
+//                                //   (coarsen/coarsen.h) runs as the last part of the refinement stage
 //
 // A Pipeline holds the Refiner, which refers to its backend and mesh: it never moves (Mesher keeps it on the heap).
 #pragma once
@@ -105,7 +106,8 @@ class Pipeline {
   const std::vector<std::string>& input_warnings() const { return input_warnings_; }
   const std::vector<std::string>& triangulation_warnings() const { return init_.warnings; }
 
-  // Seconds per stage: read (reading and validation), triangulate, refine (Refiner creation to the end of run()).
+  // Seconds per stage: read (reading and validation), triangulate, refine (Refiner creation to the end of run(),
+  // without the coarsening: report().coarsen.seconds).
   double seconds_read() const { return seconds_read_; }
   double seconds_triangulate() const { return seconds_triangulate_; }
   double seconds_refine() const;
@@ -124,6 +126,7 @@ class Pipeline {
  private:
   using Clock = std::chrono::steady_clock;
   void finish();  // fetches the final mesh once refinement has stopped
+  void finished_refinement();  // the final report, after the coarsening where it runs
   void resolve_backend();
 
   MeshOptions opt_;
@@ -139,6 +142,7 @@ class Pipeline {
   Mesh initial_;
   std::optional<Refiner> refiner_;
   RefineReport no_refinement_;  // the report when refinement was not asked for
+  RefineReport report_;         // once finished_: the Refiner's, with the coarsening's part
   bool finished_ = false;       // Refiner::run has fetched the final mesh into init_.mesh
   // Mid-run, the mesh as it stands: init_.mesh is the Refiner's (the CPU backend refines it in place, a GPU
   // backend holds a newer one), so a copy with the backend's arrays fetched into it, as the viewer does.

@@ -52,6 +52,12 @@ struct RefineOptions {
   // same rule pass by pass: the meshes are the same either way.
   bool resident = true;
   uint32_t resident_batch = 8;  // --batch: iterations recorded per submit in the resident loop (>= 1)
+  // Once refinement meets the bounds, remove the Steiner points they do not need (coarsen/coarsen.h): kAuto where
+  // the angle bound alone sets the mesh size (-q without -a, regional bounds or a sizing field: graded meshes, where
+  // it removes a quarter to a half of the triangles); kOn (--coarsen) with any bounds; kOff (--no-coarsen).
+  enum class Coarsen { kAuto, kOn, kOff };
+  Coarsen coarsen = Coarsen::kAuto;
+  bool conforming = false;  // -D: every triangle Delaunay (the coarsening keeps it so)
 
   // Whether the graded order (core/rules_math.h triangle_priority, GDMR_GRADED_RINGS) applies: where the angle
   // bound alone sets the mesh size, -q without -a, regional bounds or a sizing field. Where an area bound is in
@@ -59,6 +65,10 @@ struct RefineOptions {
   // smaller than Triangle's there, and shortest-first would take hundreds of iterations to sweep the scales.
   bool star_search_on() const {
     return quality && star_search && off_centres && min_angle_deg > GDMR_STAR_SEARCH_ABOVE_DEG;
+  }
+  bool coarsen_on() const {
+    if (!quality || coarsen == Coarsen::kOff) return false;
+    return coarsen == Coarsen::kOn || (!(max_area > 0) && !regional_areas && !sizing);
   }
   bool graded() const { return quality && graded_order && !(max_area > 0) && !regional_areas && !sizing; }
 };

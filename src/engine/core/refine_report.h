@@ -52,6 +52,16 @@ struct IterationStats {
   bool resident = false;  // this iteration ran in the GPU-resident loop
 };
 
+// What the coarsening (coarsen/coarsen.h) did after refinement met the bounds.
+struct CoarsenReport {
+  bool ran = false;
+  uint64_t removed = 0;    // Steiner points removed outright
+  uint64_t collapsed = 0;  // pairs of neighbouring Steiner points replaced by one point between them
+  uint64_t triangles_before = 0, triangles_after = 0;
+  uint32_t sweeps = 0;
+  double seconds = 0;
+};
+
 struct RefineReport {
   StopReason stop = StopReason::kConverged;
   std::string stop_message;  // human-readable, e.g. "no poor triangle left"
@@ -63,6 +73,7 @@ struct RefineReport {
   double seconds_resident = 0;    // iterations run in the GPU-resident loop (IterationStats::seconds_resident)
   uint64_t resident_submits = 0;  // the resident loop's submits (host round trips): one per batch unless it halted
   std::vector<IterationStats> per_iteration;
+  CoarsenReport coarsen;
 };
 
 // Whether the refined mesh meets every bound asked for: refinement converged with no poor triangle left. False after

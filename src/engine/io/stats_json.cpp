@@ -143,7 +143,7 @@ void write_stats_json(const std::string& path, const Mesh& m, const RefineReport
   j.boolean("regional_areas", o.regional_areas).boolean("concentric_shells", o.concentric_shells);
   j.boolean("off_centres", o.off_centres).boolean("star_search", o.star_search_on());
   j.boolean("diametral_lenses", o.diametral_lenses);
-  j.boolean("graded_order", o.graded());
+  j.boolean("graded_order", o.graded()).boolean("coarsen", o.coarsen_on());
   j.real("shell_angle_deg", o.shell_angle_deg).integer("no_boundary_steiner", o.no_boundary_steiner);
   j.integer("max_steiner", o.max_steiner).integer("max_iterations", o.max_iterations);
   j.real("mean_quality_stop", o.mean_quality_stop);
@@ -163,6 +163,12 @@ void write_stats_json(const std::string& path, const Mesh& m, const RefineReport
   j.begin("min_angle_histogram", '[');
   for (uint64_t h : hist) j.integer(nullptr, h);
   j.end(']');
+  j.end();
+
+  j.begin("coarsen");
+  j.boolean("ran", r.coarsen.ran).integer("removed", r.coarsen.removed).integer("collapsed", r.coarsen.collapsed);
+  j.integer("triangles_before", r.coarsen.triangles_before).integer("triangles_after", r.coarsen.triangles_after);
+  j.integer("sweeps", r.coarsen.sweeps).real("seconds", r.coarsen.seconds);
   j.end();
 
   j.begin("census");

@@ -10,6 +10,7 @@
 #include "refine/rule_params.h"
 #include "refine/segment_rules.h"
 #include "refine/sizing_field.h"
+#include "refine/triangle_bounds.h"
 
 namespace gdmr {
 namespace {
@@ -193,17 +194,8 @@ class CpuBackend final : public Backend {
     return point;
   }
 
-  // The tightest of the global (-a), regional (-a without a number) and sizing-field bounds; <= 0: none.
   double area_bound(uint32_t t, Vec2 a, Vec2 b, Vec2 c) const {
-    double amax = opt_.max_area;
-    const uint32_t r = m_->tri_region[t];
-    if (opt_.regional_areas && r != GDMR_NONE && m_->regions[r].max_area > 0)
-      amax = amax > 0 ? std::min(amax, m_->regions[r].max_area) : m_->regions[r].max_area;
-    if (opt_.sizing) {
-      const double sz = sizing_area_bound(opt_.sizing->data().data(), a, b, c);
-      amax = amax > 0 ? std::min(amax, sz) : sz;
-    }
-    return amax;
+    return triangle_area_bound(opt_, *m_, m_->tri_region[t], a, b, c);
   }
 
   // Classify every triangle; with `out`, also turn each poor one into a candidate.

@@ -1,0 +1,176 @@
+#include "coarsen/coarsen.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "coarsen/star_editor.h"
+#include "core/geometry.h"
+#include "core/predicates.h"
+#include "refine/backend.h"
+#include "refine/rule_params.h"
+#include "refine/scaled_frame.h"
+#include "refine/triangle_bounds.h"
+
+namespace gdmr {
+namespace {
+
+// Where on the edge (u, v) a collapse tries its point, as a fraction of the way from u: the midpoint first.
+constexpr double kCollapseAt[] = {0.5, 0.35, 0.65, 0.2, 0.8};
+
+class Coarsener {
+ public:
+  Coarsener(Mesh& m, const RefineOptions& opt) : m_(m), opt_(opt), rules_(rule_params(opt)), ed_(m) {}
+
+  CoarsenReport run() {
+    CoarsenReport r;
+    r.ran = true;
+    r.triangles_before = m_.num_triangles();
+    for (uint32_t sweep = 0; sweep < kMaxCoarsenSweeps; ++sweep) {
+      ++r.sweeps;
+      uint64_t changed = 0;
+      for (uint32_t v : candidates()) {
+        if (!ed_.alive_vertex(v)) continue;
+        const StarEditor::Mark mk = ed_.mark();
+        if (ed_.remove_vertex(v) && worst_new(mk) >= 0) {
+          ed_.commit();
+          ++r.removed, ++changed;
+        } else {
+          ed_.rollback(mk);
+        }
+      }
+      for (uint32_t u : candidates()) {
+        if (!ed_.alive_vertex(u) || !ed_.star(u, ring_)) continue;
+        neighbours(u);
+        for (uint32_t v : nbrs_)
+          if (collapse(u, v)) {
+            ++r.collapsed, ++changed;
+            break;
+          }
+      }
+      if (!changed) break;
+    }
+    ed_.compact();
+    r.triangles_after = m_.num_triangles();
+    return r;
+  }
+
+ private:
+  bool free_steiner(uint32_t v) const {
+    return v >= m_.num_input_vertices && m_.vert_kind[v] == GDMR_VERT_FREE && ed_.alive_vertex(v);
+  }
+
+  // The free Steiner points with a closed star, fewest triangles around first (ties by index).
+  std::vector<uint32_t> candidates() {
+    std::vector<std::pair<uint32_t, uint32_t>> order;
+    for (uint32_t v = m_.num_input_vertices; v < m_.num_vertices(); ++v)
+      if (free_steiner(v) && ed_.star(v, ring_)) order.emplace_back(static_cast<uint32_t>(ring_.size()), v);
+    std::sort(order.begin(), order.end());
+    std::vector<uint32_t> out(order.size());
+    for (size_t k = 0; k < order.size(); ++k) out[k] = order[k].second;
+    return out;
+  }
+
+  // The free Steiner neighbours of u (whose star is in ring_), by index.
+  void neighbours(uint32_t u) {
+    nbrs_.clear();
+    for (uint32_t t : ring_)
+      for (int i = 0; i < 3; ++i) {
+        const uint32_t x = m_.v(t, i);
+        if (x != u && free_steiner(x)) nbrs_.push_back(x);
+      }
+    std::sort(nbrs_.begin(), nbrs_.end());
+    nbrs_.erase(std::unique(nbrs_.begin(), nbrs_.end()), nbrs_.end());
+  }
+
+  // The largest radius-edge ratio (squared) among the live triangles made since `mk`; -1 when one of them breaks
+  // a bound (a bad angle or too large an area).
+  double worst_new(const StarEditor::Mark& mk) const {
+    double worst = 0;
+    for (uint32_t t = static_cast<uint32_t>(mk.triangles); t < m_.num_triangles(); ++t) {
+      if (!ed_.alive_triangle(t)) continue;
+      const Vec2 a = m_.points[m_.v(t, 0)], b = m_.points[m_.v(t, 1)], c = m_.points[m_.v(t, 2)];
+      const TriangleShape sh = shape(a, b, c);
+      const double re2 = sh.radius_edge2();
+      if (re2 > rules_.ratio_bound2) return -1;
+      const double amax = triangle_area_bound(opt_, m_, m_.tri_region[t], a, b, c);
+      if (amax > 0 && sh.area > amax) return -1;
+      worst = std::max(worst, re2);
+    }
+    return worst;
+  }
+
+  // The live triangle made since `mk` that holds p strictly inside; GDMR_NONE if none does.
+  uint32_t holder(const StarEditor::Mark& mk, Vec2 p) const {
+    for (uint32_t t = static_cast<uint32_t>(mk.triangles); t < m_.num_triangles(); ++t) {
+      if (!ed_.alive_triangle(t)) continue;
+      const Vec2 a = m_.points[m_.v(t, 0)], b = m_.points[m_.v(t, 1)], c = m_.points[m_.v(t, 2)];
+      if (orient2d(a, b, p) > 0 && orient2d(b, c, p) > 0 && orient2d(c, a, p) > 0) return t;
+    }
+    return GDMR_NONE;
+  }
+
+  // Puts u (removed) back at `at` of the way to v's old point; the new triangles' worst ratio, -1 if none.
+  double try_point(const StarEditor::Mark& mk, uint32_t u, Vec2 pu, Vec2 pv, double at) {
+    const Vec2 p = pu + (pv - pu) * at;
+    ed_.place_vertex(u, p);
+    const uint32_t t = holder(mk, p);
+    if (t == GDMR_NONE || !ed_.insert_vertex(u, t, opt_.conforming)) return -1;
+    return worst_new(mk);
+  }
+
+  bool collapse(uint32_t u, uint32_t v) {
+    const Vec2 pu = m_.points[u], pv = m_.points[v];
+    const StarEditor::Mark mk = ed_.mark();
+    if (!ed_.remove_vertex(u) || !ed_.remove_vertex(v)) {
+      ed_.rollback(mk);
+      return false;
+    }
+    double best = -1, best_at = 0;
+    for (double at : kCollapseAt) {
+      const StarEditor::Mark trial = ed_.mark();
+      const double w = try_point(mk, u, pu, pv, at);
+      if (w >= 0 && (best < 0 || w < best)) best = w, best_at = at;
+      ed_.rollback(trial);
+    }
+    if (best < 0 || try_point(mk, u, pu, pv, best_at) < 0) {
+      ed_.rollback(mk);
+      return false;
+    }
+    ed_.commit();
+    return true;
+  }
+
+  Mesh& m_;
+  const RefineOptions& opt_;
+  RuleParams rules_;
+  StarEditor ed_;
+  std::vector<uint32_t> ring_, nbrs_;
+};
+
+}  // namespace
+
+CoarsenReport coarsen(Mesh& m, const RefineOptions& opt, TriangleCensus* census) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const ScaledFrame frame = ScaledFrame::for_points(m.points);
+  RefineOptions o = opt;
+  std::vector<Vec2> input_points;
+  if (!frame.identity()) {
+    input_points.assign(m.points.begin(), m.points.begin() + m.num_input_vertices);
+    frame.to_frame(m);
+    frame.to_frame(o);
+  }
+  CoarsenReport r = Coarsener(m, o).run();
+  if (census) {
+    const std::unique_ptr<Backend> cpu = make_cpu_backend();
+    cpu->load(m, o);  // reads the mesh, changes nothing
+    *census = cpu->census();
+  }
+  if (!frame.identity()) {
+    frame.to_input(m);
+    std::copy(input_points.begin(), input_points.end(), m.points.begin());  // as the Refiner gives them back
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace gdmr
