@@ -57,6 +57,10 @@ def run_one(args, row):
     out["iterations"] = s["iterations"]
     out["min_angle"] = "%.2f" % s["quality"]["min_angle_deg"] if s["quality"]["min_angle_deg"] is not None else ""
     out["refine_s"] = "%.4f" % s["seconds"]["refine"]
+    c = s.get("coarsen", {})
+    # Refinement's own count before the coarsening removed the points the bounds did not need (docs/CLI.md).
+    out["refined"] = c["triangles_before"] if c.get("ran") else out["ours"]
+    out["coarsen_s"] = "%.4f" % c["seconds"] if c.get("ran") else ""
     out["status"] = "ok" if p.returncode == 0 else "stopped: " + s.get("stop_message", "")[:80]
     return out
 
@@ -91,7 +95,8 @@ def main():
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as ex:
         results = list(ex.map(lambda r: run_one(args, r), rows))
     cols = ["asset", "switches", "ours", "triangle_1.6_triangles", "ratio", "min_angle", "triangle_1.6_min_angle_deg",
-            "exempt", "iterations", "refine_s", "status", "triangle_1.6_without_offcentres_triangles"]
+            "exempt", "iterations", "refine_s", "status", "triangle_1.6_without_offcentres_triangles", "refined",
+            "coarsen_s"]
     for r in results:
         r["ratio"] = ratio(r.get("ours"), r.get("triangle_1.6_triangles"))
     if args.csv:
@@ -99,12 +104,13 @@ def main():
             w = csv.DictWriter(f, cols, extrasaction="ignore")
             w.writeheader()
             w.writerows(results)
-    lines = ["| asset | switches | gdmr triangles | Triangle 1.6 | ratio | gdmr min angle (exempt) | iterations | refine s | status |",
-             "|---|---|---:|---:|---:|---:|---:|---:|---|"]
+    lines = ["| asset | switches | gdmr triangles | Triangle 1.6 | ratio | refined (before coarsening) | gdmr min angle (exempt) | iterations | refine s | coarsen s | status |",
+             "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|"]
     for r in results:
-        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-            r["asset"], r["switches"], r.get("ours", ""), r["triangle_1.6_triangles"], r["ratio"],
-            r.get("min_angle", "") + (" (%s)" % r["exempt"] if r.get("exempt") else ""), r.get("iterations", ""), r.get("refine_s", ""), r.get("status", "")))
+        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            r["asset"], r["switches"], r.get("ours", ""), r["triangle_1.6_triangles"], r["ratio"], r.get("refined", ""),
+            r.get("min_angle", "") + (" (%s)" % r["exempt"] if r.get("exempt") else ""), r.get("iterations", ""),
+            r.get("refine_s", ""), r.get("coarsen_s", ""), r.get("status", "")))
     text = "\n".join(lines) + "\n"
     if args.md:
         with open(args.md, "w") as f:

@@ -8,6 +8,7 @@ target_link_libraries(gdmr_tests PRIVATE gdmr_api gdmr_engine CGAL::CGAL GTest::
 target_compile_definitions(gdmr_tests PRIVATE
   GDMR_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
   GDMR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  GDMR_BENCH_DIR="${PROJECT_SOURCE_DIR}/bench"
   GDMR_CLI_PATH="$<TARGET_FILE:gdmr>")
 add_dependencies(gdmr_tests gdmr)
 if(TARGET gdmr_vulkan)

@@ -384,6 +384,36 @@ TEST_F(CliTest, WorstFirstSwitchesTheOrderOff) {
   EXPECT_NE(slurp(path("a.json")).find("\"graded_order\": false"), std::string::npos);
 }
 
+// The coarsening (docs/CLI.md, "Coarsening"): on by default with an angle bound alone, said in the summary and the
+// stats; --no-coarsen keeps every Steiner point; --coarsen runs it with an area bound too. Every mesh meets the
+// bounds (--check).
+TEST_F(CliTest, CoarseningSwitches) {
+  auto slurp = [](const std::string& f) {
+    std::ifstream in(f);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string guitar = q(kAssets + "/guitar.poly");
+  const CliRun on = gdmr("-pq32 --check --stats " + q(path("on.json")) + " --output " + q(path("on")) + " " + guitar);
+  const CliRun off = gdmr("-pq32 --no-coarsen --check --stats " + q(path("off.json")) + " --output " + q(path("off")) +
+                          " " + guitar);
+  ASSERT_EQ(on.status, 0) << on.err;
+  ASSERT_EQ(off.status, 0) << off.err;
+  const Mesh a = read_triangle_mesh(path("on.node"), path("on.ele"));
+  const Mesh b = read_triangle_mesh(path("off.node"), path("off.ele"));
+  EXPECT_LT(a.num_triangles(), b.num_triangles());
+  EXPECT_NE(on.out.find("coarsen      "), std::string::npos) << on.out;
+  EXPECT_NE(on.out.find(std::to_string(b.num_triangles()) + " -> " + std::to_string(a.num_triangles()) + " triangles"),
+            std::string::npos)
+      << on.out;
+  EXPECT_EQ(off.out.find("coarsen      "), std::string::npos) << off.out;
+  EXPECT_NE(slurp(path("on.json")).find("\"triangles_after\": " + std::to_string(a.num_triangles())), std::string::npos);
+  EXPECT_NE(slurp(path("off.json")).find("\"ran\": false"), std::string::npos);
+  const CliRun area = gdmr("-pq30a0.5 --coarsen --check --output " + q(path("ar")) + " " + guitar);
+  ASSERT_EQ(area.status, 0) << area.err;
+  EXPECT_NE(area.out.find("coarsen      "), std::string::npos) << area.out;
+  EXPECT_NE(area.out.find("area bounds met"), std::string::npos) << area.out;
+}
+
 TEST_F(CliTest, VerboseHelpAndVersion) {
   CliRun r = gdmr("-pq30V --output " + q(path("k")) + " " + q(kAssets + "/key.poly"));
   ASSERT_EQ(r.status, 0) << r.err;

@@ -19,7 +19,9 @@ constexpr double kCollapseAt[] = {0.5, 0.35, 0.65, 0.2, 0.8};
 
 class Coarsener {
  public:
-  Coarsener(Mesh& m, const RefineOptions& opt) : m_(m), opt_(opt), rules_(rule_params(opt)), ed_(m) {}
+  Coarsener(Mesh& m, const RefineOptions& opt)
+      : m_(m), opt_(opt), rules_(rule_params(opt)), ed_(m), changed_(m.num_vertices(), 0),
+        removal_failed_(m.num_vertices(), 0), collapse_failed_(m.num_vertices(), 0) {}
 
   CoarsenReport run() {
     CoarsenReport r;
@@ -29,23 +31,26 @@ class Coarsener {
       ++r.sweeps;
       uint64_t changed = 0;
       for (uint32_t v : candidates()) {
-        if (!ed_.alive_vertex(v)) continue;
+        if (!ed_.alive_vertex(v) || !ed_.star(v, ring_) || unchanged_since(v, removal_failed_[v])) continue;
         const StarEditor::Mark mk = ed_.mark();
         if (ed_.remove_vertex(v) && worst_new(mk) >= 0) {
-          ed_.commit();
+          commit(mk);
           ++r.removed, ++changed;
         } else {
           ed_.rollback(mk);
+          removal_failed_[v] = clock_;
         }
       }
       for (uint32_t u : candidates()) {
-        if (!ed_.alive_vertex(u) || !ed_.star(u, ring_)) continue;
+        if (!ed_.alive_vertex(u) || !ed_.star(u, ring_) || unchanged_since(u, collapse_failed_[u])) continue;
         neighbours(u);
-        for (uint32_t v : nbrs_)
-          if (collapse(u, v)) {
-            ++r.collapsed, ++changed;
-            break;
-          }
+        bool done = false;
+        for (size_t k = 0; k < nbrs_.size() && !done; ++k) done = collapse(u, nbrs_[k]);
+        if (done) {
+          ++r.collapsed, ++changed;
+        } else {
+          collapse_failed_[u] = clock_;
+        }
       }
       if (!changed) break;
     }
@@ -55,6 +60,25 @@ class Coarsener {
   }
 
  private:
+  // An edit is kept: the vertices of its triangles are marked changed, so that points that failed before near
+  // them are tried again in the next sweep (and points whose surroundings did not change are not).
+  void commit(const StarEditor::Mark& mk) {
+    ++clock_;
+    for (uint32_t t = static_cast<uint32_t>(mk.triangles); t < m_.num_triangles(); ++t)
+      if (ed_.alive_triangle(t))
+        for (int i = 0; i < 3; ++i) changed_[m_.v(t, i)] = clock_;
+    ed_.commit();
+  }
+
+  // Whether nothing around v (whose star is in ring_) changed since `failed` (0: never tried).
+  bool unchanged_since(uint32_t v, uint64_t failed) const {
+    if (failed == 0 || changed_[v] > failed) return false;
+    for (uint32_t t : ring_)
+      for (int i = 0; i < 3; ++i)
+        if (changed_[m_.v(t, i)] > failed) return false;
+    return true;
+  }
+
   bool free_steiner(uint32_t v) const {
     return v >= m_.num_input_vertices && m_.vert_kind[v] == GDMR_VERT_FREE && ed_.alive_vertex(v);
   }
@@ -136,7 +160,7 @@ class Coarsener {
       ed_.rollback(mk);
       return false;
     }
-    ed_.commit();
+    commit(mk);
     return true;
   }
 
@@ -145,6 +169,9 @@ class Coarsener {
   RuleParams rules_;
   StarEditor ed_;
   std::vector<uint32_t> ring_, nbrs_;
+  uint64_t clock_ = 1;  // counts kept edits
+  std::vector<uint64_t> changed_;  // per vertex: the clock of the last kept edit that touched it
+  std::vector<uint64_t> removal_failed_, collapse_failed_;  // per vertex: the clock when that edit last failed
 };
 
 }  // namespace

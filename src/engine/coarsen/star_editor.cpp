@@ -192,7 +192,7 @@ bool StarEditor::insert_vertex(uint32_t v, uint32_t t, bool conforming) {
   if (!alive_triangle(t)) return false;
   for (int i = 0; i < 3; ++i)
     if (orient2d(P[mesh_.v(t, i)], P[mesh_.v(t, (i + 1) % 3)], p) <= 0) return false;
-  if (stamp_.size() < mesh_.num_triangles()) stamp_.resize(mesh_.num_triangles() + 1024, 0);
+  if (stamp_.size() < mesh_.num_triangles()) stamp_.resize(2 * size_t(mesh_.num_triangles()), 0);
   ++round_;
   cavity_.assign(1, t);
   stamp_[t] = round_;
