@@ -53,7 +53,7 @@ rule $e/api "core/ io/ triangulate/ refine/ coarsen/ check/ backends/ api/"
 # (api/pipeline.h, the stages gdmr::Mesher runs), so nothing here includes refine/ or triangulate/.
 rule src/cli "api/ core/ io/ check/"
 # The viewer uses the engine and the API (its switches: api/cli_options.h), never the CLI program's sources.
-rule src/viewer "api/ core/ io/ triangulate/ refine/ check/ backends/vulkan/"
+rule src/viewer "api/ core/ io/ triangulate/ refine/ coarsen/ check/ backends/vulkan/"
 # The Python module uses the API, and io/ for Triangle's output conventions its triangulate() reproduces
 # (boundary markers, -o2 nodes) as the CLI's writers do.
 rule src/python "api/ core/ io/"

@@ -6,6 +6,7 @@
 
 #include "backends/vulkan/vk_backend.h"
 #include "check/checker.h"
+#include "coarsen/coarsen.h"
 #include "io/poly_reader.h"
 #include "io/pslg_validate.h"
 #include "io/vtu_writer.h"
@@ -90,6 +91,8 @@ void Session::start() {
     backend_ = cpu_.get();
   }
   mesh_ = initial_.mesh;
+  coarsen_ = {};
+  coarse_ = coarse_frame_ = Mesh{};
   refiner_ = std::make_unique<Refiner>(*backend_, mesh_, settings_.refine);
   last_step_inserted_ = false;
   last_step_seconds_ = 0;
@@ -102,22 +105,39 @@ bool Session::step() {
   const bool more = refiner_->step();
   last_step_seconds_ = since(t);
   last_step_inserted_ = refiner_->report().iterations > before;
+  if (!more) coarsen_final();
+  last_step_seconds_ = since(t);
   return more;
+}
+
+void Session::coarsen_final() {
+  if (coarsen_.ran || !meets_bounds(refiner_->report()) || !settings_.refine.coarsen_on()) return;
+  refiner_->snapshot(coarse_);  // in the input's units, as the CLI coarsens it
+  coarsen_ = coarsen(coarse_, settings_.refine, &coarse_census_);
+  coarse_frame_ = coarse_;
+  refiner_->frame().to_frame(coarse_frame_);
 }
 
 std::string Session::backend_name() const { return backend_ ? backend_->name() : std::string("none"); }
 
-uint32_t Session::num_triangles() const { return backend_ && refiner_ ? backend_->num_triangles() : 0; }
-uint32_t Session::num_vertices() const { return backend_ && refiner_ ? backend_->num_vertices() : 0; }
+uint32_t Session::num_triangles() const {
+  if (coarsen_.ran) return coarse_.num_triangles();
+  return backend_ && refiner_ ? backend_->num_triangles() : 0;
+}
+uint32_t Session::num_vertices() const {
+  if (coarsen_.ran) return coarse_.num_vertices();
+  return backend_ && refiner_ ? backend_->num_vertices() : 0;
+}
 uint32_t Session::num_steiner() const { return num_vertices() - std::min(num_vertices(), mesh_.num_input_vertices); }
 
 const VulkanBackendApi* Session::vulkan() const {
-  return refiner_ && backend_ == vk_.get() && vk_ ? vk_.get() : nullptr;
+  return refiner_ && backend_ == vk_.get() && vk_ && !coarsen_.ran ? vk_.get() : nullptr;
 }
 
 // In the input's units, whichever backend runs and whatever frame the Refiner meshes in.
 const Mesh& Session::current_mesh() {
   if (!refiner_) return mesh_;
+  if (coarsen_.ran) return coarse_;
   refiner_->snapshot(fetched_);
   return fetched_;
 }

@@ -45,7 +45,9 @@ class Session {
   void restart(const SessionSettings& settings);
 
   bool loaded() const { return refiner_ != nullptr; }
-  // One refinement iteration; returns whether refinement goes on. Its wall time is last_step_seconds().
+  // One refinement iteration; returns whether refinement goes on. Its wall time is last_step_seconds(). The step
+  // that ends refinement with the bounds met also runs the coarsening where the options ask for it
+  // (coarsen/coarsen.h, as the CLI does); the mesh shown and saved is then the coarsened one.
   bool step();
   bool done() const { return refiner_ && refiner_->done(); }
   // True when the last step() completed an iteration (so last_winners() index last_candidates()).
@@ -54,6 +56,10 @@ class Session {
 
   const Refiner& refiner() const { return *refiner_; }
   const RefineReport& report() const { return refiner_->report(); }
+  // What the coarsening did (ran = false until it has run).
+  const CoarsenReport& coarsen_report() const { return coarsen_; }
+  // The census of the mesh shown once refinement has stopped (the coarsened mesh's where it ran).
+  const TriangleCensus& final_census() const { return coarsen_.ran ? coarse_census_ : refiner_->report().final; }
   const SessionSettings& settings() const { return settings_; }
   const std::string& path() const { return path_; }
   const Pslg& pslg() const { return pslg_; }
@@ -69,10 +75,12 @@ class Session {
   uint32_t num_steiner() const;
   uint32_t num_input_vertices() const { return mesh_.num_input_vertices; }
 
-  // The Vulkan backend when it runs this session (its buffers are drawn from), else nullptr.
+  // The Vulkan backend when it runs this session and holds the mesh shown (its buffers are drawn from), else
+  // nullptr (the cpu backend, or a coarsened mesh, which lives on the host).
   const VulkanBackendApi* vulkan() const;
-  // The cpu backend's live mesh (refined in place); only meaningful when vulkan() is null.
-  const Mesh& host_mesh() const { return mesh_; }
+  // The mesh drawn from host memory when vulkan() is null, in the Refiner's frame: the cpu backend's live mesh
+  // (refined in place), or the coarsened mesh.
+  const Mesh& host_mesh() const { return coarsen_.ran ? coarse_frame_ : mesh_; }
 
   // Writes the current mesh. The Vulkan backend's mesh is fetched first (the one download a save costs).
   std::vector<std::string> save_triangle(const std::string& base, const TriangleOutputOptions& o);
@@ -83,6 +91,7 @@ class Session {
 
  private:
   void start();  // new Refiner on a fresh copy of the initial mesh
+  void coarsen_final();  // after the last step: the coarsening, where it runs
   const Mesh& current_mesh();
 
   VkContext& ctx_;
@@ -95,6 +104,10 @@ class Session {
   Mesh mesh_;     // what the Refiner works on (the cpu backend refines it in place)
   Mesh fetched_;  // the Vulkan backend's mesh, downloaded for a save
   std::unique_ptr<Refiner> refiner_;
+  CoarsenReport coarsen_;
+  TriangleCensus coarse_census_;
+  Mesh coarse_;        // the coarsened mesh, in the input's units (saved, checked) ...
+  Mesh coarse_frame_;  // ... and in the Refiner's frame (drawn)
   SessionSettings settings_;
   std::vector<std::string> warnings_;
   WorldBounds bounds_;

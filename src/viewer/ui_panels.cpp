@@ -57,6 +57,11 @@ void controls_section(UiState& ui, const Session& s, UiActions& act) {
   if (s.done()) {
     ImGui::TextColored(ImVec4(0.5f, 1, 0.5f, 1), "stopped after %u iterations (%s)", r.iterations, to_string(r.stop));
     ImGui::TextWrapped("%s", r.stop_message.c_str());
+    const CoarsenReport& c = s.coarsen_report();
+    if (c.ran)
+      ImGui::TextWrapped("coarsened: %llu -> %llu triangles (%llu points removed, %llu pairs collapsed), %.1f ms",
+                         (unsigned long long)c.triangles_before, (unsigned long long)c.triangles_after,
+                         (unsigned long long)c.removed, (unsigned long long)c.collapsed, 1000 * c.seconds);
   } else {
     ImGui::Text("iteration %u, %s", r.iterations, ui.running ? "running" : "paused");
   }
@@ -112,8 +117,9 @@ void mesh_section(const Session& s, const MeshDigest& d) {
     ImGui::Text("worst angle %.2f deg, mean quality %.4f", d.min_angle_deg, d.mean_quality);
   const RefineReport& r = s.report();
   if (s.done()) {
-    ImGui::Text("final census: %llu poor, %llu exempt, mean q %.4f", (unsigned long long)r.final.poor,
-                (unsigned long long)r.final.exempt, r.final.mean_quality);
+    const TriangleCensus& f = s.final_census();
+    ImGui::Text("final census: %llu poor, %llu exempt, mean q %.4f", (unsigned long long)f.poor,
+                (unsigned long long)f.exempt, f.mean_quality);
   } else if (!r.per_iteration.empty()) {
     // The census of the last classification, i.e. before that iteration's insertions.
     const IterationStats& it = r.per_iteration.back();
