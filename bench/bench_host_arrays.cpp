@@ -27,12 +27,8 @@ int main(int argc, char** argv) {
     Mesh m;
     const auto t0 = std::chrono::steady_clock::now();
     if (old) {
-      m.points.resize(nv);
-      m.vert_kind.resize(nv);
-      m.tri_v.resize(3 * size_t(nt));
-      m.tri_n.resize(3 * size_t(nt));
-      m.tri_seg.resize(3 * size_t(nt));
-      m.tri_region.resize(nt);
+      m.resize_vertices(nv);
+      m.resize_triangles(nt);
     } else {
       gpu_size_mesh_arrays(m, nv, nt, threads);
     }

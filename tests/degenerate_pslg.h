@@ -156,4 +156,14 @@ inline Pslg transformed(const Pslg& in, double scale, Vec2 offset, const std::st
   return p;
 }
 
+// The unit square's boundary plus the extra vertices, and segments among all of them (0-3 are the corners).
+inline Pslg square_with(const std::vector<Vec2>& extra, const std::vector<std::pair<uint32_t, uint32_t>>& inner) {
+  Pslg p;
+  p.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  p.points.insert(p.points.end(), extra.begin(), extra.end());
+  for (uint32_t i = 0; i < 4; ++i) p.segments.push_back({i, (i + 1) % 4, 1});
+  for (auto [a, b] : inner) p.segments.push_back({a, b, 0});
+  return p;
+}
+
 }  // namespace gdmr::degenerate

@@ -24,6 +24,7 @@
 #include "coarsen/star_editor.h"
 #include "core/geometry.h"
 #include "degenerate_pslg.h"
+#include "random_pslg.h"
 #include "io/poly_reader.h"
 #include "io/pslg_validate.h"
 #include "refine/sizing_field.h"
@@ -256,6 +257,50 @@ TEST(Coarsen, ScaledInputsCoarsenAsTheirUnitImage) {
       ASSERT_EQ(init.mesh.points[k].y, std::ldexp(unit.mesh.points[k].y, e)) << k;
     }
     for (size_t k = 0; k < p.points.size(); ++k) ASSERT_TRUE(init.mesh.points[k] == p.points[k]);
+  }
+}
+
+// Random PSLGs (holes, interior chords, slivers of 5-20 degrees between segments) and inputs with angles of 0.1-0.001
+// degrees: whatever the input, the coarsened mesh passes the checker with the bounds refinement met.
+TEST(Coarsen, RandomAndTinyAngleInputsKeepTheirBounds) {
+  auto run = [](Pslg p, RefineOptions opt, const std::string& what) {
+    SCOPED_TRACE(what);
+    std::vector<std::string> warnings;
+    validate_pslg(p, warnings);
+    InitialTriangulation init = triangulate(p, {});
+    opt.quality = true;
+    opt.max_steiner = 1'000'000;
+    const RefineReport rep = refine_on("cpu", init.mesh, opt);
+    if (!meets_bounds(rep)) return uint64_t(0);
+    TriangleCensus census;
+    const CoarsenReport c = coarsen(init.mesh, opt, &census);
+    EXPECT_EQ(census.poor, 0u);
+    const CheckReport check = check_mesh(init.mesh, converged_checks(p, init, opt));
+    EXPECT_TRUE(check.ok) << check.summary();
+    return c.triangles_before - c.triangles_after;
+  };
+  uint64_t removed = 0;
+  const double bounds[] = {20.7, 28, 33, 34};
+  for (uint64_t seed = 0; seed < 48 && !HasFailure(); ++seed) {
+    RandomPslgOptions o;
+    o.small_angle_v = seed % 2 == 1;
+    const RandomPslg r = random_pslg(7000 + seed, o);
+    RefineOptions opt;
+    opt.min_angle_deg = bounds[seed % 4];
+    if (seed % 6 == 5) opt.max_area = r.area_estimate / 300;
+    removed += run(r.pslg, opt, r.describe() + ", -q" + std::to_string(opt.min_angle_deg));
+  }
+  EXPECT_GT(removed, 1000u);
+  using degenerate::square_with;
+  for (double q : {30.0, 33.0}) {
+    RefineOptions opt;
+    opt.min_angle_deg = q;
+    run(square_with({{0.5, 0.9}, {0.5, 1e-6}}, {{4, 5}}), opt, "slit ending 1e-6 from a segment");
+    for (double deg : {0.1, 0.001}) {
+      const double a = deg * M_PI / 180;
+      run(square_with({{0.2, 0.5}, {0.9, 0.5}, {0.2 + 0.7 * std::cos(a), 0.5 + 0.7 * std::sin(a)}}, {{4, 5}, {4, 6}}),
+          opt, "vee of " + std::to_string(deg) + " deg");
+    }
   }
 }
 

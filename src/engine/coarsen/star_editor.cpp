@@ -55,10 +55,7 @@ void StarEditor::rollback(const Mark& mark) {
     }
     tri_log_.pop_back();
   }
-  mesh_.tri_v.resize(3 * mark.triangles);
-  mesh_.tri_n.resize(3 * mark.triangles);
-  mesh_.tri_seg.resize(3 * mark.triangles);
-  mesh_.tri_region.resize(mark.triangles);
+  mesh_.resize_triangles(mark.triangles);
   while (vert_log_.size() > mark.vert_log) {
     const SavedVertex& s = vert_log_.back();
     mesh_.points[s.v] = s.point;
@@ -257,12 +254,8 @@ void StarEditor::compact() {
     }
     m.tri_region[to] = m.tri_region[t];
   }
-  m.points.resize(nv);
-  m.vert_kind.resize(nv);
-  m.tri_v.resize(3 * size_t(nt));
-  m.tri_n.resize(3 * size_t(nt));
-  m.tri_seg.resize(3 * size_t(nt));
-  m.tri_region.resize(nt);
+  m.resize_vertices(nv);
+  m.resize_triangles(nt);
   vtri_.assign(nv, GDMR_NONE);
   removed_.assign(nv, 0);
   for (uint32_t t = 0; t < nt; ++t)

@@ -11,6 +11,18 @@ uint32_t Mesh::add_triangle(uint32_t a, uint32_t b, uint32_t c, uint32_t region)
   return t;
 }
 
+void Mesh::resize_triangles(size_t n) {
+  tri_v.resize(3 * n);
+  tri_n.resize(3 * n);
+  tri_seg.resize(3 * n);
+  tri_region.resize(n);
+}
+
+void Mesh::resize_vertices(size_t n) {
+  points.resize(n);
+  vert_kind.resize(n);
+}
+
 void Mesh::reserve_triangles(size_t n) {
   tri_v.reserve(3 * n);
   tri_n.reserve(3 * n);

@@ -40,6 +40,9 @@ struct Mesh {
   // Appends a triangle with no neighbours; returns its id.
   uint32_t add_triangle(uint32_t a, uint32_t b, uint32_t c, uint32_t region);
   void reserve_triangles(size_t n);
+  // Every per-triangle array to n triangles (new entries zero), every per-vertex array to n vertices.
+  void resize_triangles(size_t n);
+  void resize_vertices(size_t n);
 };
 
 }  // namespace gdmr
