@@ -31,7 +31,7 @@ class Coarsener {
       ++r.sweeps;
       uint64_t changed = 0;
       for (uint32_t v : candidates()) {
-        if (!ed_.alive_vertex(v) || !ed_.star(v, ring_) || unchanged_since(v, removal_failed_[v])) continue;
+        if (!ed_.alive_vertex(v) || !ed_.star(v, ring_) || unchanged_since(v, ring_, removal_failed_[v])) continue;
         const StarEditor::Mark mk = ed_.mark();
         if (ed_.remove_vertex(v) && worst_new(mk) >= 0) {
           commit(mk);
@@ -42,11 +42,9 @@ class Coarsener {
         }
       }
       for (uint32_t u : candidates()) {
-        if (!ed_.alive_vertex(u) || !ed_.star(u, ring_) || unchanged_since(u, collapse_failed_[u])) continue;
+        if (!ed_.alive_vertex(u) || !ed_.star(u, ring_) || unchanged_since(u, ring_, collapse_failed_[u])) continue;
         neighbours(u);
-        bool done = false;
-        for (size_t k = 0; k < nbrs_.size() && !done; ++k) done = collapse(u, nbrs_[k]);
-        if (done) {
+        if (collapse(u)) {
           ++r.collapsed, ++changed;
         } else {
           collapse_failed_[u] = clock_;
@@ -70,10 +68,10 @@ class Coarsener {
     ed_.commit();
   }
 
-  // Whether nothing around v (whose star is in ring_) changed since `failed` (0: never tried).
-  bool unchanged_since(uint32_t v, uint64_t failed) const {
+  // Whether nothing around v (whose star is `ring`) changed since `failed` (0: never tried).
+  bool unchanged_since(uint32_t v, const std::vector<uint32_t>& ring, uint64_t failed) const {
     if (failed == 0 || changed_[v] > failed) return false;
-    for (uint32_t t : ring_)
+    for (uint32_t t : ring)
       for (int i = 0; i < 3; ++i)
         if (changed_[m_.v(t, i)] > failed) return false;
     return true;
@@ -94,7 +92,9 @@ class Coarsener {
     return out;
   }
 
-  // The free Steiner neighbours of u (whose star is in ring_), by index.
+  // The free Steiner neighbours of u (whose star is in ring_) to collapse it with, by index. A neighbour v whose own
+  // collapses all failed with nothing around it changed since is left out: (v, u) tried the same points as (u, v)
+  // would (kCollapseAt is symmetric, and the two removals leave the same Delaunay triangulation in either order).
   void neighbours(uint32_t u) {
     nbrs_.clear();
     for (uint32_t t : ring_)
@@ -104,6 +104,12 @@ class Coarsener {
       }
     std::sort(nbrs_.begin(), nbrs_.end());
     nbrs_.erase(std::unique(nbrs_.begin(), nbrs_.end()), nbrs_.end());
+    nbrs_.erase(std::remove_if(nbrs_.begin(), nbrs_.end(),
+                               [&](uint32_t v) {
+                                 return collapse_failed_[v] && ed_.star(v, other_) &&
+                                        unchanged_since(v, other_, collapse_failed_[v]);
+                               }),
+                nbrs_.end());
   }
 
   // The largest radius-edge ratio (squared) among the live triangles made since `mk`; -1 when one of them breaks
@@ -142,33 +148,45 @@ class Coarsener {
     return worst_new(mk);
   }
 
-  bool collapse(uint32_t u, uint32_t v) {
-    const Vec2 pu = m_.points[u], pv = m_.points[v];
+  // Collapses u with the first neighbour in nbrs_ for which one of kCollapseAt's points works (u's removal is
+  // done once for all of them).
+  bool collapse(uint32_t u) {
+    if (nbrs_.empty()) return false;
+    const Vec2 pu = m_.points[u];
     const StarEditor::Mark mk = ed_.mark();
-    if (!ed_.remove_vertex(u) || !ed_.remove_vertex(v)) {
+    if (!ed_.remove_vertex(u)) {
       ed_.rollback(mk);
       return false;
     }
-    double best = -1, best_at = 0;
-    for (double at : kCollapseAt) {
-      const StarEditor::Mark trial = ed_.mark();
-      const double w = try_point(mk, u, pu, pv, at);
-      if (w >= 0 && (best < 0 || w < best)) best = w, best_at = at;
-      ed_.rollback(trial);
+    for (uint32_t v : nbrs_) {
+      const Vec2 pv = m_.points[v];
+      const StarEditor::Mark without_u = ed_.mark();
+      if (!ed_.remove_vertex(v)) {
+        ed_.rollback(without_u);
+        continue;
+      }
+      double best = -1, best_at = 0;
+      for (double at : kCollapseAt) {
+        const StarEditor::Mark trial = ed_.mark();
+        const double w = try_point(mk, u, pu, pv, at);
+        if (w >= 0 && (best < 0 || w < best)) best = w, best_at = at;
+        ed_.rollback(trial);
+      }
+      if (best >= 0 && try_point(mk, u, pu, pv, best_at) >= 0) {
+        commit(mk);
+        return true;
+      }
+      ed_.rollback(without_u);
     }
-    if (best < 0 || try_point(mk, u, pu, pv, best_at) < 0) {
-      ed_.rollback(mk);
-      return false;
-    }
-    commit(mk);
-    return true;
+    ed_.rollback(mk);
+    return false;
   }
 
   Mesh& m_;
   const RefineOptions& opt_;
   RuleParams rules_;
   StarEditor ed_;
-  std::vector<uint32_t> ring_, nbrs_;
+  std::vector<uint32_t> ring_, other_, nbrs_;
   uint64_t clock_ = 1;  // counts kept edits
   std::vector<uint64_t> changed_;  // per vertex: the clock of the last kept edit that touched it
   std::vector<uint64_t> removal_failed_, collapse_failed_;  // per vertex: the clock when that edit last failed
