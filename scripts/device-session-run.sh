@@ -9,7 +9,8 @@
 #  5. ~110M triangles, this build then the baseline; ~64M and ~256M (and GDMR_LARGEST_AREA) this build;
 #  6. bench/vs_triangle.py on cuda (the quality rows up to -q34 and area rows), for the GPU time column.
 # Expects .devbin/ (scripts/make-device-bundle.sh, plus bench_backends_base) and .gl/. Results in $OUT.
-# Knobs: T_TESTS (seconds for step 1, 0 skips it), TESTS_ONLY=1, SKIP_BASE=1, SKIP_PAPER=1, SKIP_VS_TRIANGLE=1.
+# Knobs: T_TESTS (seconds for step 1, 0 skips it), TESTS_ONLY=1, SKIP_BASE=1, SKIP_PAPER=1, SKIP_VS_TRIANGLE=1,
+# VS_FIRST=1 (step 6 right after step 2, for a call with little device time left).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out="${OUT:-out/device}"
@@ -31,9 +32,19 @@ bench() {  # bench NAME BUILD SECONDS AREA...
     --csv "$out/${name}_$build.csv" > "$out/${name}_$build.md" 2>&1
   echo "exit $?"; grep -E "^\|" "$out/${name}_$build.md" | tail -4
 }
+vs_triangle() {
+  if [ "${SKIP_VS_TRIANGLE:-0}" != 1 ] && command -v python3 >/dev/null; then
+    echo "== vs_triangle cuda $(date -u +%T)"  # the GPU time column of the table against Triangle 1.6
+    timeout 80 python3 bench/vs_triangle.py --gdmr ./.devbin/gdmr --backend cuda --timeout 15 --jobs 4 \
+      --switches=-pq20.7,-pq30,-pq33,-pq34,-pq30a1,-pq33a1,-pq30a0.0001,-pq33a0.0001,-pq30a0.01,-pq33a0.01 \
+      --csv "$out/vs_triangle_cuda.csv" > "$out/vs_triangle_cuda.md" 2> "$out/vs_triangle_cuda.err"
+    echo "vs_triangle exit $?"; tail -1 "$out/vs_triangle_cuda.err"
+  fi
+}
 # In the order of what matters most: whatever a cut-short call leaves in $OUT comes back.
 bench lake_1m_16m new 70 0.125 0.0079
 [ "${SKIP_BASE:-0}" = 1 ] || bench lake_1m_16m base 70 0.125 0.0079
+[ "${VS_FIRST:-0}" = 1 ] && vs_triangle
 echo "== crossover: the CLI end to end (device creation included), wall seconds $(date -u +%T)"
 for a in 20 5 1.25 0.3 0.08; do
   timeout 60 ./.devbin/gdmr -V -pq30a$a --backend auto --output /tmp/xover assets/lake_superior.poly | grep -E "^(backend|refine) " | tee -a "$out/crossover.txt"
@@ -56,11 +67,5 @@ bench lake110 new 100 0.00115
 bench lake64 new 70 0.00197
 bench lake256 new 120 0.000493
 [ -n "${GDMR_LARGEST_AREA:-}" ] && bench lake_largest new 150 "$GDMR_LARGEST_AREA"
-if [ "${SKIP_VS_TRIANGLE:-0}" != 1 ] && command -v python3 >/dev/null; then
-  echo "== vs_triangle cuda $(date -u +%T)"  # the GPU time column of the table against Triangle 1.6
-  timeout 80 python3 bench/vs_triangle.py --gdmr ./.devbin/gdmr --backend cuda --timeout 15 --jobs 4 \
-    --switches=-pq20.7,-pq30,-pq33,-pq34,-pq30a1,-pq33a1,-pq30a0.0001,-pq33a0.0001,-pq30a0.01,-pq33a0.01 \
-    --csv "$out/vs_triangle_cuda.csv" > "$out/vs_triangle_cuda.md" 2> "$out/vs_triangle_cuda.err"
-  echo "vs_triangle exit $?"; tail -1 "$out/vs_triangle_cuda.err"
-fi
+[ "${VS_FIRST:-0}" = 1 ] || vs_triangle
 echo "== end $(date -u +%T)"
