@@ -170,6 +170,7 @@ Row run_gdmr(const std::string& name, const std::string& input, double angle, do
   opt.resident = mis == Mis::kDevice;
   if (batch > 0) opt.resident_batch = batch;
   if (mis == Mis::kDevice && name != "cpu") row.batch = opt.resident_batch;  // the serial reference has no batches
+  bool bounds_met = false;
   {
     Refiner r(*backend, init.mesh, opt);
     const RefineReport& rep = r.run();  // ends with the mesh fetched into host memory
@@ -182,6 +183,7 @@ Row run_gdmr(const std::string& name, const std::string& input, double angle, do
     row.resident = rep.seconds_resident;
     row.submits = rep.resident_submits;
     row.status = to_string(rep.stop);
+    bounds_met = meets_bounds(rep);
     row.profile = profile_of(*backend);
 #ifdef GDMR_HAVE_VULKAN
     if (auto* v = dynamic_cast<VulkanBackendApi*>(backend.get())) {
@@ -207,8 +209,10 @@ Row run_gdmr(const std::string& name, const std::string& input, double angle, do
     if (checked && !checked->backend.empty()) row.status += ", differs from " + checked->backend + "'s mesh";
     CheckOptions c;
     c.pslg = &p;
-    c.min_angle_deg = angle;
-    c.max_area = area;
+    if (bounds_met) {  // a run stopped early (a resource limit, a cap) promises no bounds: the rest is checked
+      c.min_angle_deg = angle;
+      c.max_area = area;
+    }
     c.expected_area = init.domain_area;
     Stopwatch cw;
     const CheckReport cr = check_mesh(init.mesh, c);

@@ -7,6 +7,8 @@ mkdir -p "$out"
 # where that path does not exist on this machine, it becomes a link to this checkout.
 baked=$(cat .devbin/source_dir 2>/dev/null || echo /work/main)
 if [ ! -e "$baked/assets" ]; then mkdir -p "$(dirname "$baked")" && ln -sfn "$PWD" "$baked"; fi
+# The CLI tests start the gdmr the build put at build/src/cli/gdmr (compiled in): the bundle's, here.
+if [ ! -e "$baked/build/src/cli/gdmr" ]; then mkdir -p "$baked/build/src/cli" && ln -sf "$PWD/.devbin/gdmr" "$baked/build/src/cli/gdmr"; fi
 if [ -d .gl ] && ! ldconfig -p | grep -q libvulkan; then
   for f in .gl/*.deb; do dpkg -x "$f" /; done
   ldconfig

@@ -222,9 +222,19 @@ bool resident_outcome(B& b, const uint32_t* loop, uint32_t& iterations, uint64_t
     case GDMR_HALT_GROW: {
       b.mark_claims_dirty();  // the halt may have come after the claims
       const GpuCounters c = b.read_counters();
-      if (c.pools_overflowed()) {  // twice what this classify wanted: the next iterations want more
-        b.ensure(GDMR_BUF_CANDS, uint64_t(56) * 2 * c.v[GDMR_CNT_CANDS] + 56);
-        b.ensure(GDMR_BUF_FOOTPRINT, uint64_t(4) * 2 * c.v[GDMR_CNT_FOOTPRINT] + 4);
+      if (c.pools_overflowed()) {
+        // Twice what this classify wanted (the next iterations want more), or just that where twice cannot be
+        // had: NVIDIA's Vulkan allows no single allocation over 4 GiB, which twice the candidates of a 67M-triangle
+        // mesh passed (H100 run 5, docs/BENCHMARKS.md), and a --gpu-memory budget may allow the one and not the other.
+        auto grow_pool = [&](uint32_t buffer, uint64_t bytes_each, uint64_t wanted) {
+          try {
+            b.ensure(buffer, bytes_each * (2 * wanted + 1));
+          } catch (const LimitError&) {
+            b.ensure(buffer, bytes_each * (wanted + 1), true);  // exact: no 1.5x growth step either
+          }
+        };
+        grow_pool(GDMR_BUF_CANDS, 56, c.v[GDMR_CNT_CANDS]);
+        grow_pool(GDMR_BUF_FOOTPRINT, 4, c.v[GDMR_CNT_FOOTPRINT]);
         growth.demand(c.v[GDMR_CNT_CANDS], 0);
         if (c.v[GDMR_CNT_CANDS] > 0)
           growth.footprint_per_candidate = std::max(growth.footprint_per_candidate, double(c.v[GDMR_CNT_FOOTPRINT]) / c.v[GDMR_CNT_CANDS]);
