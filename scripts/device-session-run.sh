@@ -8,7 +8,8 @@
 #  4. the paper's six domains at -q30, host and device MIS, vulkan and cuda;
 #  5. ~110M triangles, this build then the baseline; ~64M and ~256M (and GDMR_LARGEST_AREA) this build;
 #  6. bench/vs_triangle.py on cuda (the quality rows up to -q34 and area rows), for the GPU time column.
-# Expects .devbin/ (scripts/make-device-bundle.sh, plus bench_backends_base) and .gl/. Results in $OUT.
+# Expects .devbin/ (scripts/make-device-bundle.sh, plus bench_backends_base) and .gl/. Results in $OUT, all of them
+# also in $OUT/results.tgz (a device call returns at most 8 files).
 # Knobs: T_TESTS (seconds for step 1, 0 skips it), TESTS_ONLY=1, SKIP_BASE=1, SKIP_PAPER=1, SKIP_VS_TRIANGLE=1,
 # VS_FIRST=1 (step 6 right after step 2, for a call with little device time left).
 set -uo pipefail
@@ -69,3 +70,5 @@ bench lake256 new 120 0.000493
 [ -n "${GDMR_LARGEST_AREA:-}" ] && bench lake_largest new 150 "$GDMR_LARGEST_AREA"
 [ "${VS_FIRST:-0}" = 1 ] || vs_triangle
 echo "== end $(date -u +%T)"
+# Only 8 files come back from a device call (its README): everything in one archive, beside the log tee writes.
+tar czf "$out/results.tgz" -C "$out" --exclude results.tgz --exclude run.log . && echo "results in $out/results.tgz"
