@@ -135,6 +135,21 @@ class StepAndObserve(unittest.TestCase):
         # 91 triangles and 76 vertices.
         self.assertEqual((steps, seen[-1], len(ran.triangles), len(ran.vertices)), (11, 99, 91, 76))
 
+    def test_coarsen_keyword(self):
+        key = gdmr.read_poly(os.path.join(ASSETS, "key.poly"))
+        auto = gdmr.refine(key, min_angle=30, backend="cpu")
+        off = gdmr.refine(key, min_angle=30, backend="cpu", coarsen=False)
+        self.assertEqual((len(auto.triangles), len(off.triangles)), (91, 99))
+        self.assertFalse(off.stats["coarsen"]["ran"])
+        # With an area bound 'auto' leaves it off; True runs it, and the bounds still hold.
+        self.assertFalse(gdmr.refine(key, min_angle=30, max_area=0.01, backend="cpu").stats["coarsen"]["ran"])
+        on = gdmr.Mesher(key, min_angle=30, max_area=0.01, backend="cpu", coarsen=True)
+        on.run()
+        self.assertTrue(on.stats()["coarsen"]["ran"])
+        self.assertTrue(on.check()["ok"])
+        with self.assertRaises(TypeError):
+            gdmr.refine(key, min_angle=30, backend="cpu", coarsen="sometimes")
+
     def test_returning_false_stops_the_run(self):
         m = gdmr.Mesher(SQUARE, SQUARE_SEGMENTS, HOLE, min_angle=30, max_area=0.001, backend="cpu")
         m.run(progress=lambda it: it["iteration"] < 1)
