@@ -31,7 +31,8 @@ bool auto_may_use_gpu();
 // quality-only mesh grows with its features, not its area).
 uint64_t expected_refined_triangles(const Mesh& initial, const RefineOptions& opt);
 // Below this many expected triangles `auto` takes the cpu backend: the GPU's start (driver, device, pipelines)
-// and per-iteration latency cost more than the serial run (docs/BENCHMARKS.md, "Where auto switches to the GPU").
+// and per-iteration latency cost more than the serial run (docs/BENCHMARKS.md, "Where auto switches to the GPU";
+// measured on an H100, the CLI end to end: cpu faster at 101k triangles, the GPU at 420k).
 inline constexpr uint64_t kAutoGpuMinTriangles = 200000;
 
 // Creates the requested backend. "auto" takes a hardware GPU through Vulkan when there is one, else CUDA, else the
