@@ -321,7 +321,7 @@ Long options:
   --no-star-search    above -q34, keep the off-centre instead of searching for the point that leaves the fewest
                       poor triangles around it
   --no-coarsen        keep every Steiner point refinement inserted (default with -q alone: once the bounds hold,
-                      remove the points they do not need, which leaves a quarter to a half fewer triangles)
+                      remove the points they do not need: up to half the triangles, a fifth at the median)
   --coarsen           coarsen also with area bounds or a sizing field (serial on the host: slower on large meshes)
   --diametral-circles a subsegment is encroached inside its diametral circle (default with -q: its diametral lens)
   --worst-first       with -q and no area bound, take the worst triangles first (default there: the shortest

@@ -54,7 +54,8 @@ struct RefineOptions {
   uint32_t resident_batch = 8;  // --batch: iterations recorded per submit in the resident loop (>= 1)
   // Once refinement meets the bounds, remove the Steiner points they do not need (coarsen/coarsen.h): kAuto where
   // the angle bound alone sets the mesh size (-q without -a, regional bounds or a sizing field: graded meshes, where
-  // it removes a quarter to a half of the triangles); kOn (--coarsen) with any bounds; kOff (--no-coarsen).
+  // it removes up to half of the triangles, a fifth at the median); kOn (--coarsen) with any bounds; kOff
+  // (--no-coarsen).
   enum class Coarsen { kAuto, kOn, kOff };
   Coarsen coarsen = Coarsen::kAuto;
   bool conforming = false;  // -D: every triangle Delaunay (the coarsening keeps it so)
