@@ -10,7 +10,7 @@
  *                                                      then be wrong), and in bits 8..15 the longest expansion
  *                                                      held (the max with what was there).
  *
- * Stage 1 is the host's filter, operation for operation (src/engine/core/predicates.h): the same double
+ * Stage 1 is the host's filter, the same text (src/engine/core/rules_math.h, orient2d_filter / incircle_filter): the same double
  * expression and the same error-bound constants (Shewchuk 1997, ccwerrboundA / iccerrboundA), so host and device
  * certify exactly the same cases with the same answers. Every intermediate is `precise`: the compiler may then
  * neither contract a*b+c into an fma nor reassociate, which both the bounds and the exact stage rely on.
@@ -45,9 +45,11 @@
 #ifndef GDMR_PREDICATES_GLSL
 #define GDMR_PREDICATES_GLSL
 
-const double GDMR_EPS = 1.1102230246251565e-16LF; /* 2^-53 */
-const double GDMR_ORIENT_BOUND = (3.0LF + 16.0LF * GDMR_EPS) * GDMR_EPS;
-const double GDMR_INCIRCLE_BOUND = (10.0LF + 96.0LF * GDMR_EPS) * GDMR_EPS;
+#include "rules_math.h" /* stage 1, the double filters (orient2d_filter, incircle_filter), and their bounds */
+
+const double GDMR_EPS = GDMR_K_EPS; /* 2^-53 */
+const double GDMR_ORIENT_BOUND = GDMR_K_ORIENT_BOUND;
+const double GDMR_INCIRCLE_BOUND = GDMR_K_INCIRCLE_BOUND;
 const double GDMR_SPLITTER = 134217729.0LF; /* 2^27 + 1: splits a 53-bit significand into two 26-bit halves */
 
 #define GDMR_PRED_FILTER_FAILED 1u
@@ -236,32 +238,15 @@ int gdmr_incircle_exact(dvec2 a, dvec2 b, dvec2 c, dvec2 d, inout uint info) {
 }
 
 int orient2d_ex(dvec2 a, dvec2 b, dvec2 c, inout uint info) {
-  precise double l = (a.x - c.x) * (b.y - c.y);
-  precise double r = (a.y - c.y) * (b.x - c.x);
-  precise double det = l - r;
-  precise double bound = GDMR_ORIENT_BOUND * (abs(l) + abs(r));
-  if (det > bound) return 1;
-  if (-det > bound) return -1;
+  int s = orient2d_filter(a, b, c); /* rules_math.h: the host's filter, operation for operation */
+  if (s != 0) return s;
   info |= GDMR_PRED_FILTER_FAILED;
   return gdmr_orient2d_exact(a, b, c, info);
 }
 
 int incircle_ex(dvec2 a, dvec2 b, dvec2 c, dvec2 d, inout uint info) {
-  precise double adx = a.x - d.x, ady = a.y - d.y;
-  precise double bdx = b.x - d.x, bdy = b.y - d.y;
-  precise double cdx = c.x - d.x, cdy = c.y - d.y;
-  precise double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
-  precise double cdxady = cdx * ady, adxcdy = adx * cdy;
-  precise double adxbdy = adx * bdy, bdxady = bdx * ady;
-  precise double alift = adx * adx + ady * ady;
-  precise double blift = bdx * bdx + bdy * bdy;
-  precise double clift = cdx * cdx + cdy * cdy;
-  precise double det = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
-  precise double permanent = (abs(bdxcdy) + abs(cdxbdy)) * alift + (abs(cdxady) + abs(adxcdy)) * blift +
-                             (abs(adxbdy) + abs(bdxady)) * clift;
-  precise double bound = GDMR_INCIRCLE_BOUND * permanent;
-  if (det > bound) return 1;
-  if (-det > bound) return -1;
+  int s = incircle_filter(a, b, c, d);
+  if (s != 0) return s;
   info |= GDMR_PRED_FILTER_FAILED;
   return gdmr_incircle_exact(a, b, c, d, info);
 }

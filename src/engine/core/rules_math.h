@@ -9,7 +9,8 @@
  * compiler and nvcc --fmad=false never fuse), constants that are not exact in single precision through the
  * GDMR_K_* macros (a GLSL literal without LF is a float), min/max as GDMR_MIN/GDMR_MAX (the same comparison in
  * every language). Topology never depends on these values: orientation and in-circle decisions use the exact
- * predicates (core/predicates.h, shaders/predicates.glsl, cuda_predicates.cuh). */
+ * predicates (core/predicates.h, shaders/predicates.glsl, cuda_predicates.cuh), whose first stage, the double
+ * filter, is here too (orient2d_filter, incircle_filter); each language keeps only its exact stage. */
 #ifndef GDMR_RULES_MATH_H
 #define GDMR_RULES_MATH_H
 
@@ -24,6 +25,7 @@
 #define GDMR_K_SQRT_HALF 0.70710678118654752LF
 #define GDMR_K_SHELL_TOLERANCE 1e-6LF
 #define GDMR_K_HUGE 1e300LF
+#define GDMR_K_EPS 1.1102230246251565e-16LF /* 2^-53 */
 #define GDMR_SQRT(x) sqrt(x)
 #define GDMR_FREXP(x, e) frexp(x, e)
 #define GDMR_LDEXP(x, e) ldexp(x, e)
@@ -45,6 +47,7 @@
 #define GDMR_K_SQRT_HALF 0.70710678118654752
 #define GDMR_K_SHELL_TOLERANCE 1e-6
 #define GDMR_K_HUGE 1e300
+#define GDMR_K_EPS 1.1102230246251565e-16 /* 2^-53 */
 #if defined(__CUDACC__)
 #define GDMR_SQRT(x) sqrt(x)
 #define GDMR_FREXP(x, e) frexp(x, &(e))
@@ -59,6 +62,9 @@
 #define GDMR_MIN(a, b) ((a) < (b) ? (a) : (b))
 #define GDMR_MAX(a, b) ((a) > (b) ? (a) : (b))
 #define GDMR_ABS(a) ((a) < 0.0 ? -(a) : (a))
+/* The filters' error bounds: Shewchuk 1997's ccwerrboundA and iccerrboundA with epsilon = 2^-53. */
+#define GDMR_K_ORIENT_BOUND ((3.0 * GDMR_K_ONE + 16.0 * GDMR_K_EPS) * GDMR_K_EPS)
+#define GDMR_K_INCIRCLE_BOUND ((10.0 * GDMR_K_ONE + 96.0 * GDMR_K_EPS) * GDMR_K_EPS)
 
 #ifdef __cplusplus
 namespace gdmr {
@@ -69,6 +75,37 @@ namespace gdmr {
 struct Shape {
   double l0, l1, l2, area;
 };
+
+/* The double filter of orient2d: +1 / -1 when the forward error bound certifies the sign of
+ * (a - c) x (b - c), 0 when it cannot (the exact stage must decide). The bound holds only for the plainly rounded
+ * evaluation, hence GDMR_PRECISE (no fused multiply-add anywhere). */
+GDMR_FN int orient2d_filter(GDMR_REAL2 a, GDMR_REAL2 b, GDMR_REAL2 c) {
+  GDMR_PRECISE double l = (a.x - c.x) * (b.y - c.y);
+  GDMR_PRECISE double r = (a.y - c.y) * (b.x - c.x);
+  GDMR_PRECISE double det = l - r;
+  GDMR_PRECISE double bound = GDMR_K_ORIENT_BOUND * (GDMR_ABS(l) + GDMR_ABS(r));
+  return det > bound ? 1 : (-det > bound ? -1 : 0);
+}
+
+/* The in-circle filter, as orient2d_filter: for a, b, c counter-clockwise, +1 / -1 when the bound certifies that d
+ * lies inside / outside their circumcircle, 0 when it cannot. */
+GDMR_FN int incircle_filter(GDMR_REAL2 a, GDMR_REAL2 b, GDMR_REAL2 c, GDMR_REAL2 d) {
+  GDMR_PRECISE double adx = a.x - d.x, ady = a.y - d.y;
+  GDMR_PRECISE double bdx = b.x - d.x, bdy = b.y - d.y;
+  GDMR_PRECISE double cdx = c.x - d.x, cdy = c.y - d.y;
+  GDMR_PRECISE double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+  GDMR_PRECISE double cdxady = cdx * ady, adxcdy = adx * cdy;
+  GDMR_PRECISE double adxbdy = adx * bdy, bdxady = bdx * ady;
+  GDMR_PRECISE double alift = adx * adx + ady * ady;
+  GDMR_PRECISE double blift = bdx * bdx + bdy * bdy;
+  GDMR_PRECISE double clift = cdx * cdx + cdy * cdy;
+  GDMR_PRECISE double det = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
+  GDMR_PRECISE double permanent = (GDMR_ABS(bdxcdy) + GDMR_ABS(cdxbdy)) * alift +
+                                  (GDMR_ABS(cdxady) + GDMR_ABS(adxcdy)) * blift +
+                                  (GDMR_ABS(adxbdy) + GDMR_ABS(bdxady)) * clift;
+  GDMR_PRECISE double bound = GDMR_K_INCIRCLE_BOUND * permanent;
+  return det > bound ? 1 : (-det > bound ? -1 : 0);
+}
 
 GDMR_FN double dist2(GDMR_REAL2 a, GDMR_REAL2 b) {
   GDMR_PRECISE double dx = a.x - b.x, dy = a.y - b.y;

@@ -1,7 +1,7 @@
 // Robust orient2d / incircle on the device, with the host's answers (core/predicates.h) on every input.
 //
-// Stage 1 is the host's filter, operation for operation: the same double expressions in the same order and the
-// same error-bound constants (Shewchuk 1997, ccwerrboundA / iccerrboundA with epsilon = 2^-53). The bounds hold
+// Stage 1 is the host's filter, the same text (core/rules_math.h): the same double expressions in the same order
+// and the same error-bound constants (Shewchuk 1997, ccwerrboundA / iccerrboundA with epsilon = 2^-53). The bounds hold
 // only for the plain rounded evaluation, so these kernels are compiled with --fmad=false (CMakeLists.txt): with
 // contraction on, nvcc would fuse a*b - c*d into fma(a, b, -c*d), whose error is not what the bound covers, and
 // whose result differs in the last bit from the host's, so host and device could certify different signs. The
@@ -22,11 +22,9 @@
 // no array is ever overrun and no component is ever dropped within that range.
 #pragma once
 
-namespace gdmr::cuda {
+#include "core/rules_math.h"  // stage 1: orient2d_filter, incircle_filter (the host's and the shaders' text)
 
-constexpr double kEps = 1.1102230246251565e-16;  // 2^-53
-constexpr double kOrientBound = (3.0 + 16.0 * kEps) * kEps;
-constexpr double kIncircleBound = (10.0 + 96.0 * kEps) * kEps;
+namespace gdmr::cuda {
 
 // x + y == a + b exactly, x = fl(a + b) (no precondition on the magnitudes).
 __device__ __forceinline__ void two_sum(double a, double b, double& x, double& y) {
@@ -153,35 +151,17 @@ __device__ __noinline__ inline int incircle_exact(double2 a, double2 b, double2 
   return acc.sign();
 }
 
-// +1 if a, b, c turn counter-clockwise, -1 clockwise, 0 collinear.
+// +1 if a, b, c turn counter-clockwise, -1 clockwise, 0 collinear. Stage 1 is rules_math.h's filter (the host's
+// and the shaders' text).
 __device__ inline int orient2d(double2 a, double2 b, double2 c) {
-  const double l = (a.x - c.x) * (b.y - c.y);
-  const double r = (a.y - c.y) * (b.x - c.x);
-  const double det = l - r;
-  const double bound = kOrientBound * (fabs(l) + fabs(r));
-  if (det > bound) return 1;
-  if (-det > bound) return -1;
-  return orient2d_exact(a, b, c);
+  const int s = ::gdmr::orient2d_filter(a, b, c);
+  return s != 0 ? s : orient2d_exact(a, b, c);
 }
 
 // For a, b, c counter-clockwise: +1 if d lies strictly inside their circumcircle, -1 outside, 0 on it.
 __device__ inline int incircle(double2 a, double2 b, double2 c, double2 d) {
-  const double adx = a.x - d.x, ady = a.y - d.y;
-  const double bdx = b.x - d.x, bdy = b.y - d.y;
-  const double cdx = c.x - d.x, cdy = c.y - d.y;
-  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
-  const double cdxady = cdx * ady, adxcdy = adx * cdy;
-  const double adxbdy = adx * bdy, bdxady = bdx * ady;
-  const double alift = adx * adx + ady * ady;
-  const double blift = bdx * bdx + bdy * bdy;
-  const double clift = cdx * cdx + cdy * cdy;
-  const double det = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
-  const double permanent = (fabs(bdxcdy) + fabs(cdxbdy)) * alift + (fabs(cdxady) + fabs(adxcdy)) * blift +
-                           (fabs(adxbdy) + fabs(bdxady)) * clift;
-  const double bound = kIncircleBound * permanent;
-  if (det > bound) return 1;
-  if (-det > bound) return -1;
-  return incircle_exact(a, b, c, d);
+  const int s = ::gdmr::incircle_filter(a, b, c, d);
+  return s != 0 ? s : incircle_exact(a, b, c, d);
 }
 
 }  // namespace gdmr::cuda
