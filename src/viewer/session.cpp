@@ -103,15 +103,14 @@ bool Session::step() {
   const uint32_t before = refiner_->report().iterations;
   const auto t = Clock::now();
   const bool more = refiner_->step();
-  last_step_seconds_ = since(t);
   last_step_inserted_ = refiner_->report().iterations > before;
   if (!more) coarsen_final();
-  last_step_seconds_ = since(t);
+  last_step_seconds_ = since(t);  // the coarsening, where the last step ran it, included
   return more;
 }
 
 void Session::coarsen_final() {
-  if (coarsen_.ran || !meets_bounds(refiner_->report()) || !settings_.refine.coarsen_on()) return;
+  if (coarsen_.ran || !coarsening_due(refiner_->report(), settings_.refine)) return;
   refiner_->snapshot(coarse_);  // in the input's units, as the CLI coarsens it
   coarsen_ = coarsen(coarse_, settings_.refine, &coarse_census_);
   coarse_frame_ = coarse_;

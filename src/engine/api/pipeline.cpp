@@ -159,7 +159,7 @@ void Pipeline::finished_refinement() {
   finished_ = true;
   report_ = refiner_->report();
   seconds_refine_ = since(refine_start_);  // the coarsening has its own time (CoarsenReport::seconds)
-  if (meets_bounds(report_) && ropt_.coarsen_on()) {
+  if (coarsening_due(report_, ropt_)) {
     report_.coarsen = coarsen(init_.mesh, ropt_, &report_.final);
     report_.exempt_triangles = report_.final.exempt;
   }

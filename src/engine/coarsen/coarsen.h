@@ -24,6 +24,10 @@ namespace gdmr {
 
 inline constexpr uint32_t kMaxCoarsenSweeps = 4;
 
+// Whether the coarsening runs after a refinement that ended with `r`: the bounds must hold, and the options ask
+// for it (RefineOptions::coarsen_on). The pipeline and the viewer both decide by this.
+inline bool coarsening_due(const RefineReport& r, const RefineOptions& opt) { return meets_bounds(r) && opt.coarsen_on(); }
+
 // Coarsens `m` (a refined mesh meeting opt's bounds) in place; with `census`, the census of the result as
 // classify-triangles takes it (the serial reference's). Works in the scaled frame the refiner would use
 // (refine/scaled_frame.h), so inputs far from 1 in magnitude are judged as refinement judged them, and gives the
