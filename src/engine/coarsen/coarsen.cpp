@@ -205,11 +205,7 @@ CoarsenReport coarsen(Mesh& m, const RefineOptions& opt, TriangleCensus* census)
     frame.to_frame(o);
   }
   CoarsenReport r = Coarsener(m, o).run();
-  if (census) {
-    const std::unique_ptr<Backend> cpu = make_cpu_backend();
-    cpu->load(m, o);  // reads the mesh, changes nothing
-    *census = cpu->census();
-  }
+  if (census) *census = host_census(m, o);
   if (!frame.identity()) {
     frame.to_input(m);
     std::copy(input_points.begin(), input_points.end(), m.points.begin());  // as the Refiner gives them back

@@ -72,4 +72,12 @@ class Backend {
 
 std::unique_ptr<Backend> make_cpu_backend();
 
+// The census of a host mesh, by the serial reference: for when the backend cannot give one, and after an edit on
+// the host (the coarsening).
+inline TriangleCensus host_census(Mesh& m, const RefineOptions& opt) {
+  const std::unique_ptr<Backend> cpu = make_cpu_backend();
+  cpu->load(m, opt);  // reads the mesh, changes nothing
+  return cpu->census();
+}
+
 }  // namespace gdmr

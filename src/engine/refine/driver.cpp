@@ -12,13 +12,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// The census of a host mesh, by the serial reference (for when the backend cannot give one).
-TriangleCensus host_census(Mesh& m, const RefineOptions& opt) {
-  const std::unique_ptr<Backend> cpu = make_cpu_backend();
-  cpu->load(m, opt);  // reads the mesh, changes nothing
-  return cpu->census();
-}
-
 // Why refinement converged, from the census of the classify pass that found no candidate. A poor triangle that
 // yields no candidate (its circumcentre cannot be located, or its split is below floating-point resolution) is
 // said, never hidden.
