@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "check/checker.h"
+#include "io/poly_reader.h"
+#include "io/pslg_validate.h"
 #include "refine/backend.h"
 #include "refine/driver.h"
 #include "refine/sizing_field.h"
@@ -95,6 +97,14 @@ inline BackendHandle make_test_backend(const std::string& name) {
 
 // gtest names the instantiations after the backend ("Assets/RefineAssets.Quality/cpu_airfoil").
 inline std::string backend_param_name(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
+
+// A shared asset (assets/NAME.poly), read and validated as the CLI does.
+inline Pslg read_asset(const std::string& name) {
+  Pslg p = read_pslg(std::string(GDMR_ASSETS_DIR) + "/" + name + ".poly");
+  std::vector<std::string> warnings;
+  validate_pslg(p, warnings);
+  return p;
+}
 
 // Refines `mesh` in place on the named backend and returns the report (the backend lives only for this call:
 // Refiner::run fetches the result into `mesh` before returning).

@@ -39,13 +39,6 @@ const char* const kSharedAssets[] = {"africa",          "africa_coarse", "airfoi
                                      "key",             "lake_superior", "lake_superior_coarse",
                                      "plate_with_hole", "small_angles",  "square_holes"};
 
-Pslg asset(const std::string& name) {
-  Pslg p = read_pslg(kAssets + "/" + name + ".poly");
-  std::vector<std::string> warnings;
-  validate_pslg(p, warnings);
-  return p;
-}
-
 RefineOptions quality(double q) {
   RefineOptions o;
   o.quality = true;
@@ -80,7 +73,7 @@ struct Refined {
 };
 
 Refined refine_asset(const std::string& backend, const std::string& name, const RefineOptions& opt) {
-  Refined r{asset(name), {}, {}};
+  Refined r{read_asset(name), {}, {}};
   r.init = triangulate(r.pslg, {});
   r.report = refine_on(backend, r.init.mesh, opt);
   return r;
@@ -200,7 +193,7 @@ TEST(Coarsen, AreaRegionalAndSizingBoundsHold) {
   for (Case& k : cases) {
     SCOPED_TRACE(k.what);
     const std::string w = k.what;
-    Pslg p = w.rfind("two", 0) == 0 ? regions : asset(w.substr(0, w.find(' ')));
+    Pslg p = w.rfind("two", 0) == 0 ? regions : read_asset(w.substr(0, w.find(' ')));
     TriangulateOptions topt;
     topt.conforming = k.opt.conforming;
     InitialTriangulation init = triangulate(p, topt);

@@ -183,13 +183,6 @@ TEST(PointRules, DiametralLensIsTheAngleAtThePoint) {
   EXPECT_FALSE(encroaches(a, b, Vec2{0, 1.01}, 0.0));  // outside the circle
 }
 
-Pslg asset(const std::string& name) {
-  Pslg p = read_pslg(std::string(GDMR_ASSETS_DIR) + "/" + name + ".poly");
-  std::vector<std::string> warnings;
-  validate_pslg(p, warnings);
-  return p;
-}
-
 struct Outcome {
   RefineReport report;
   CheckReport check;
@@ -201,7 +194,7 @@ struct Outcome {
 // With check_angle off, the checker checks everything but the angle bound (a run stopped before it).
 Outcome refine_asset(const std::string& backend, const std::string& name, double q, bool off_centres = true,
                      bool check_angle = true, bool graded_order = true, bool star_search = true) {
-  const Pslg p = asset(name);
+  const Pslg p = read_asset(name);
   InitialTriangulation init = triangulate(p, {});
   RefineOptions opt;
   opt.quality = true;

@@ -23,13 +23,6 @@
 namespace gdmr {
 namespace {
 
-Pslg load_asset(const std::string& name) {
-  Pslg p = read_pslg(std::string(GDMR_ASSETS_DIR) + "/" + name + ".poly");
-  std::vector<std::string> warnings;
-  validate_pslg(p, warnings);
-  return p;
-}
-
 // Assets whose smallest input angle is at least 60 degrees (assets/PROVENANCE.md): no shells, no exemptions.
 const char* const kWideAngleAssets[] = {"plate_with_hole", "plate_with_hole_fine", "airfoil", "guitar", "key",
                                         "square_holes"};
@@ -88,10 +81,10 @@ TEST_P(RefineProperties, SameInputSameMeshBitForBit) {
     o.quality = true;
     o.min_angle_deg = 30;
     o.max_area = 20;
-    cases.push_back({load_asset("lake_superior"), o, "lake_superior -q30 -a20"});
+    cases.push_back({read_asset("lake_superior"), o, "lake_superior -q30 -a20"});
     o.min_angle_deg = 33;
     o.max_area = -1;
-    cases.push_back({load_asset("small_angles"), o, "small_angles -q33"});
+    cases.push_back({read_asset("small_angles"), o, "small_angles -q33"});
     o.max_area = 0.001;
     cases.push_back({random_pslg(42).pslg, o, "random seed 42 -q33 -a0.001"});
   }
@@ -115,7 +108,7 @@ TEST_P(RefineProperties, SameInputSameMeshBitForBit) {
 
 // Driving the refiner one step at a time (the viewer's way) gives exactly what run() gives.
 TEST_P(RefineProperties, StepwiseEqualsRun) {
-  const Pslg p = load_asset("key");
+  const Pslg p = read_asset("key");
   RefineOptions o;
   o.quality = true;
   o.min_angle_deg = 32;
@@ -137,7 +130,7 @@ TEST_P(RefineProperties, StepwiseEqualsRun) {
 TEST_P(RefineProperties, RefiningAConvergedMeshAddsNothing) {
   for (const char* name : {"airfoil", "small_angles", "lake_superior_coarse"}) {
     SCOPED_TRACE(name);
-    const Pslg p = load_asset(name);
+    const Pslg p = read_asset(name);
     RefineOptions o;
     o.quality = true;
     o.min_angle_deg = 30;
@@ -158,7 +151,7 @@ TEST_P(RefineProperties, RefiningAConvergedMeshAddsNothing) {
 // magnitude (a fixed epsilon, a squared-length product that under- or overflows).
 TEST_P(RefineProperties, PowerOfTwoScalingCommutes) {
   for (const char* name : {"key", "small_angles", "lake_superior_coarse"}) {
-    const Pslg p = load_asset(name);
+    const Pslg p = read_asset(name);
     RefineOptions o;
     o.quality = true;
     o.min_angle_deg = 30;
@@ -192,7 +185,7 @@ TEST_P(RefineProperties, PowerOfTwoScalingCommutes) {
 
 // -S: exactly `cap` Steiner points, then stop; the mesh is still a valid CDT of the domain.
 TEST_P(RefineProperties, SteinerCapIsExact) {
-  const Pslg p = load_asset("airfoil");
+  const Pslg p = read_asset("airfoil");
   RefineOptions o;
   o.quality = true;
   o.min_angle_deg = 33;  // needs about 340 points with off-centres in the graded order
@@ -219,7 +212,7 @@ TEST_P(RefineProperties, SteinerCapIsExact) {
 }
 
 TEST_P(RefineProperties, IterationCap) {
-  const Pslg p = load_asset("lake_superior");
+  const Pslg p = read_asset("lake_superior");
   RefineOptions o;
   o.quality = true;
   o.min_angle_deg = 30;
@@ -243,7 +236,7 @@ TEST_P(RefineProperties, IterationCap) {
 TEST_P(RefineProperties, MeanQualityStop) {
   for (const char* name : {"plate_with_hole_fine", "airfoil", "africa", "guitar", "lake_superior", "square_holes"}) {
     SCOPED_TRACE(name);
-    const Pslg p = load_asset(name);
+    const Pslg p = read_asset(name);
     RefineOptions o;
     o.quality = true;
     o.min_angle_deg = 33;
@@ -271,7 +264,7 @@ TEST_P(RefineProperties, NoShellsOnWideAngleInputs) {
   for (const char* name : kWideAngleAssets) {
     for (double q : {20.7, 30.0}) {
       SCOPED_TRACE(std::string(name) + " --no-shells -q" + std::to_string(q));
-      const Pslg p = load_asset(name);
+      const Pslg p = read_asset(name);
       RefineOptions o;
       o.quality = true;
       o.min_angle_deg = q;
@@ -375,9 +368,9 @@ TEST_P(RefineProperties, NoBoundarySteinerPoints) {
     const char* what;
   };
   const std::vector<Case> cases = {
-      {load_asset("small_angles"), 25, 0.05, "small_angles (interior fan and V)"},
-      {load_asset("key"), 30, -1, "key"},
-      {load_asset("lake_superior_coarse"), 25, 50, "lake_superior_coarse"},
+      {read_asset("small_angles"), 25, 0.05, "small_angles (interior fan and V)"},
+      {read_asset("key"), 30, -1, "key"},
+      {read_asset("lake_superior_coarse"), 25, 50, "lake_superior_coarse"},
       {random_pslg(3).pslg, 28, -1, "random seed 3"},
       {random_pslg(11).pslg, 28, -1, "random seed 11"},
   };
@@ -434,7 +427,7 @@ TEST_P(RefineProperties, ObtuseCornerAtQ33Terminates) {
 
 // ~200k triangles: lake_superior at -q30 with an area bound, checked in full.
 TEST_P(RefineProperties, LargeLakeSuperior) {
-  const Pslg p = load_asset("lake_superior");
+  const Pslg p = read_asset("lake_superior");
   InitialTriangulation init = triangulate(p, {});
   RefineOptions o;
   o.quality = true;
