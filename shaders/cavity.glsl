@@ -64,19 +64,8 @@ void emit_candidate(dvec2 p, double priority, uint kind, uint loc, uint where_, 
     atomicOr(g_counters.v[GDMR_CNT_OVERFLOW], 1u);
     return;
   }
-  GpuCandidate c;
-  c.px = p.x;
-  c.py = p.y;
-  c.priority = priority;
-  c.kind = kind;
-  c.loc = loc;
-  c.where = where_;
-  c.source = source;
-  c.segment = segment;
-  c.fp_begin = fpb;
-  c.fp_count = g_fp_count;
-  c.new_triangles = (loc == GDMR_LOC_ON_EDGE && e_twin(where_) == GDMR_NONE) ? 1u : 2u;
-  g_cands.v[idx] = c;
+  uint new_triangles = (loc == GDMR_LOC_ON_EDGE && e_twin(where_) == GDMR_NONE) ? 1u : 2u;
+  g_cands.v[idx] = GpuCandidate(p.x, p.y, priority, kind, loc, where_, source, segment, fpb, g_fp_count, new_triangles);
   for (uint k = 0u; k < g_fp_count; ++k) g_footprint.v[fpb + k] = g_fp[k];
 }
 

@@ -1,22 +1,9 @@
 #include "viewer_args.h"
 
-#include <cstdlib>
-
 #include "api/cli_options.h"
 #include "api/mesh_options.h"
 
 namespace gdmr {
-
-namespace {
-
-int64_t to_count(const std::string& s, const std::string& what) {
-  char* end = nullptr;
-  const long long v = std::strtoll(s.c_str(), &end, 10);
-  if (s.empty() || *end != '\0' || v < 0) throw UsageError(what + ": '" + s + "' is not a non-negative whole number");
-  return v;
-}
-
-}  // namespace
 
 ViewerArgs parse_viewer_args(const std::vector<std::string>& args) {
   ViewerArgs v;
@@ -33,15 +20,15 @@ ViewerArgs parse_viewer_args(const std::vector<std::string>& args) {
     if (is("--screenshot")) {
       v.screenshot = value("--screenshot");
     } else if (is("--iterations")) {
-      v.iterations = to_count(value("--iterations"), "--iterations");
+      v.iterations = count(value("--iterations"), "--iterations");
     } else if (is("--frames-after")) {
-      v.frames_after = static_cast<int>(to_count(value("--frames-after"), "--frames-after"));
+      v.frames_after = static_cast<int>(count(value("--frames-after"), "--frames-after"));
     } else if (is("--size")) {
       const std::string s = value("--size");
       const size_t x = s.find('x');
       if (x == std::string::npos) throw UsageError("--size " + s + ": expected WIDTHxHEIGHT, e.g. 1280x800");
-      v.width = static_cast<int>(to_count(s.substr(0, x), "--size width"));
-      v.height = static_cast<int>(to_count(s.substr(x + 1), "--size height"));
+      v.width = static_cast<int>(count(s.substr(0, x), "--size width"));
+      v.height = static_cast<int>(count(s.substr(x + 1), "--size height"));
       if (v.width < 64 || v.height < 64) throw UsageError("--size " + s + ": at least 64x64");
     } else if (a == "--run") {
       v.run = true;

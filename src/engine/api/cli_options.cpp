@@ -21,8 +21,8 @@ bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() > suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// Strict conversions: Triangle's strtod would read "30.5.5" as 30.5; a typo like that should not pass silently.
-// The API's strict conversions (api/triangle_switches.h), reported as command-line usage errors.
+}  // namespace
+
 double number(const std::string& s, const std::string& what) {
   try {
     return to_double(s, what);
@@ -39,32 +39,16 @@ int64_t count(const std::string& s, const std::string& what) {
   }
 }
 
-// The letters are parsed by the API (api/triangle_switches.h, shared with Python's gdmr.triangulate); the
-// CLI keeps its own fields, so the switch state goes there and back.
+namespace {
+
+// The letters are parsed by the API (api/triangle_switches.h, shared with Python's gdmr.triangulate) straight
+// into the CLI's own TriangleSwitches part.
 void parse_switches(const std::string& word, CliOptions& o) {
-  TriangleSwitches t;
-  t.pslg = o.pslg, t.refine_mesh = o.refine_mesh, t.quality = o.quality, t.min_angle_deg = o.min_angle_deg;
-  t.max_area = o.max_area, t.regional_areas = o.regional_areas, t.region_attributes = o.region_attributes;
-  t.convex_hull = o.convex_hull, t.conforming = o.conforming, t.no_boundary_steiner = o.no_boundary_steiner;
-  t.max_steiner = o.max_steiner, t.quiet = o.quiet, t.verbose = o.verbose, t.no_node = o.no_node;
-  t.no_ele = o.no_ele, t.no_poly = o.no_poly, t.zero_based = o.zero_based, t.edges = o.edges;
-  t.neighbours = o.neighbours, t.check = o.check, t.no_boundary_markers = o.no_boundary_markers;
-  t.jettison = o.jettison, t.no_iteration_numbers = o.no_iteration_numbers, t.ignore_holes = o.ignore_holes;
-  t.second_order = o.second_order, t.help = o.help;
   try {
-    parse_triangle_switches(word.substr(1), word, t);
+    parse_triangle_switches(word.substr(1), word, o);
   } catch (const OptionError& e) {
     throw UsageError(e.what());
   }
-  o.pslg = t.pslg, o.refine_mesh = t.refine_mesh, o.quality = t.quality, o.min_angle_deg = t.min_angle_deg;
-  o.max_area = t.max_area, o.regional_areas = t.regional_areas, o.region_attributes = t.region_attributes;
-  o.convex_hull = t.convex_hull, o.conforming = t.conforming, o.no_boundary_steiner = t.no_boundary_steiner;
-  o.max_steiner = t.max_steiner, o.quiet = t.quiet, o.verbose = t.verbose, o.no_node = t.no_node;
-  o.no_ele = t.no_ele, o.no_poly = t.no_poly, o.zero_based = t.zero_based, o.edges = t.edges;
-  o.neighbours = t.neighbours, o.check = t.check, o.no_boundary_markers = t.no_boundary_markers;
-  o.jettison = t.jettison, o.no_iteration_numbers = t.no_iteration_numbers, o.ignore_holes = t.ignore_holes;
-  o.second_order = t.second_order, o.help = t.help;
-  o.notes.insert(o.notes.end(), t.notes.begin(), t.notes.end());
 }
 
 // -I names the output like the input: it must not overwrite a file gdmr reads (Triangle would, losing the

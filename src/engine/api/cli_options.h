@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "../core/refine_options.h"
+#include "triangle_switches.h"
 
 namespace gdmr {
 
@@ -18,38 +19,16 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-struct CliOptions {
+struct CliOptions : TriangleSwitches {
   // --- input and output names (Triangle's rules, see resolve_names in cli_options.cpp) ------------------------
   std::string input;         // the file that is read
   bool input_is_node = false;  // read as a point set (.node): no segments, holes or regions
   std::string output_base;   // files are output_base + ".node", ".ele", ...
 
-  // --- Triangle switches ------------------------------------------------------------------------------------
-  bool pslg = false;              // -p (implied by a .poly input, as in Triangle)
-  bool quality = false;           // -q
-  double min_angle_deg = 20.7;    // -q<deg>
-  double max_area = -1;           // -a<area>
-  bool regional_areas = false;    // -a without a number
-  bool region_attributes = false; // -A
-  bool convex_hull = false;       // -c
-  bool conforming = false;        // -D
-  int no_boundary_steiner = 0;    // -Y = 1, -YY = 2
-  int64_t max_steiner = -1;       // -S<n> (-S alone: 0)
-  bool quiet = false;             // -Q
-  int verbose = 0;                // -V (count)
-  bool no_node = false, no_ele = false, no_poly = false;  // -N -E -P
-  bool zero_based = false;        // -z
-  bool edges = false;             // -e
-  bool neighbours = false;        // -n
-  bool check = false;             // -C or --check
-  bool no_boundary_markers = false; // -B
-  bool jettison = false;          // -j: unused vertices left out of the .node
-  bool no_iteration_numbers = false; // -I: output named like the input (name.poly -> name.node, ...)
-  bool ignore_holes = false;      // -O
-  bool second_order = false;      // -o2: six-node triangles
+  // --- Triangle switches: every letter's field comes from TriangleSwitches (api/triangle_switches.h), which
+  // parses them for the CLI and Python alike; -C is also --check. --------------------------------------------
   bool strict_segments = false;   // --strict-segments: refuse crossing segments and segments outside the domain
-  bool refine_mesh = false;       // -r: refine the existing mesh mesh_base.node + .ele (-p: + .poly, -a: + .area)
-  std::string mesh_base;          // -r: the input name without .node/.ele/.poly/.area
+  std::string mesh_base;          // -r (refine_mesh): the input name without .node/.ele/.poly/.area
 
   // --- long options ----------------------------------------------------------------------------------------
   std::string backend = "auto";
@@ -80,14 +59,18 @@ struct CliOptions {
   int64_t size_grid = 512;        // --size-grid N: grid nodes along the longer side
   bool sizing() const { return !size_points.empty() || !size_mesh.empty() || size_boundary > 0 || size_max > 0; }
 
-  bool help = false, version = false;
-  std::vector<std::string> notes;  // harmless oddities of the command line, printed as warnings unless -Q
+  bool version = false;  // --version (help: -h, --help; notes, printed as warnings unless -Q: TriangleSwitches)
 
   // Refinement runs for -q, -a, -D (Triangle's rule: all three imply its quality pass) and --mean-quality.
   bool refines() const {
     return quality || max_area > 0 || regional_areas || conforming || mean_quality > 0 || sizing();
   }
 };
+
+// The API's strict number conversions (api/triangle_switches.h to_double, to_count: Triangle's strtod would read
+// "30.5.5" as 30.5), failing with UsageError; for the CLI's and the viewer's long options.
+double number(const std::string& s, const std::string& what);
+int64_t count(const std::string& s, const std::string& what);
 
 // Parses the arguments after the program name. Throws UsageError. With --help or --version (or -h) the other
 // arguments are still parsed, but no input file is required.

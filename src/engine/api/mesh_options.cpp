@@ -18,6 +18,16 @@ std::string num(double v) {
 
 }  // namespace
 
+std::vector<std::string> option_warnings(const MeshOptions& o) {
+  std::vector<std::string> w;
+  // The CLI says this about -q in its own words (api/triangle_switches.cpp); a library call names the field.
+  if (o.min_angle_deg > 37)
+    w.push_back("min_angle_deg " + num(o.min_angle_deg) +
+                ": minimum angles above about 37 degrees may keep refinement from ending; "
+                "max_steiner or max_iterations puts a limit on it");
+  return w;
+}
+
 void validate_options(const MeshOptions& o) {
   // Negative means "no bound" for the angle; NaN is no number at all.
   if (std::isnan(o.min_angle_deg) || o.min_angle_deg >= 60)

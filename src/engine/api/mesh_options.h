@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "backend_select.h"
 #include "../core/refine_options.h"
@@ -75,6 +76,8 @@ struct MeshOptions {
 // Throws OptionError for a value out of range (the CLI's checks: angle in [0, 60), mean quality in (0, 1],
 // -Y level 0..2, a known backend name).
 void validate_options(const MeshOptions& o);
+// Options that are valid but worth a word (a minimum angle above about 37 degrees), as the library's warnings.
+std::vector<std::string> option_warnings(const MeshOptions& o);
 
 // A Triangle switch string ("pq30a0.1", the dash optional; api/cli_options.h reads it, as the CLI does) onto `o`:
 // the switches given set their fields (-q[deg] min_angle_deg, -a[area] max_area or regional_areas, -D, -c, -Y/-YY,

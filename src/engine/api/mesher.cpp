@@ -1,30 +1,15 @@
 #include "api/mesher.h"
 
-#include <cstdio>
 #include <utility>
 
 #include "api/mesh_arrays.h"
 
 namespace gdmr {
 
-namespace {
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
-}  // namespace
-
 Mesher::Mesher(Pslg input, const MeshOptions& opt) : Mesher(MeshSource::from_pslg(std::move(input)), opt) {}
 
 Mesher::Mesher(MeshSource source, const MeshOptions& opt) : p_(std::make_unique<Pipeline>(opt)) {
-  // The CLI says this about -q in its own words (api/triangle_switches.cpp); a library call names the field.
-  if (opt.min_angle_deg > 37)
-    option_warnings_.push_back("min_angle_deg " + num(opt.min_angle_deg) +
-                               ": minimum angles above about 37 degrees may keep refinement from ending; "
-                               "max_steiner or max_iterations puts a limit on it");
+  option_warnings_ = option_warnings(opt);
   p_->read(std::move(source));
   p_->triangulate();
   p_->build_sizing();

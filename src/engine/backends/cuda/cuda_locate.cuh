@@ -130,19 +130,8 @@ __device__ inline void emit_candidate(const DeviceMesh& m, const Cavity& cav, do
     atomicOr(&m.counters[GDMR_CNT_OVERFLOW], 1u);
     return;
   }
-  DeviceCandidate c;
-  c.px = p.x;
-  c.py = p.y;
-  c.priority = priority;
-  c.kind = kind;
-  c.loc = loc;
-  c.where = where;
-  c.source = source;
-  c.segment = segment;
-  c.fp_begin = fpb;
-  c.fp_count = cav.count;
-  c.new_triangles = (loc == GDMR_LOC_ON_EDGE && m.e_twin(where) == GDMR_NONE) ? 1u : 2u;
-  m.cands[idx] = c;
+  const u32 new_triangles = (loc == GDMR_LOC_ON_EDGE && m.e_twin(where) == GDMR_NONE) ? 1u : 2u;
+  m.cands[idx] = DeviceCandidate{p.x, p.y, priority, kind, loc, where, source, segment, fpb, cav.count, new_triangles};
   for (u32 k = 0u; k < cav.count; ++k) m.footprint[fpb + k] = cav.fp[k];
 }
 

@@ -42,16 +42,20 @@ struct MemoryWant {
 
 Allocation allocate(VkContext& ctx, VkDeviceSize bytes, VkBufferUsageFlags usage, std::initializer_list<MemoryWant> wants,
                     bool device_address, const std::string& name) {
-  if (ctx.max_allocation_bytes() && bytes > ctx.max_allocation_bytes())
-    out_of_memory(VK_ERROR_OUT_OF_DEVICE_MEMORY, bytes, name,
-                  "the device's largest allocation is " + mib(ctx.max_allocation_bytes()) + " MiB");
+  // maxMemoryAllocationSize is where an allocation *may* start to fail (the spec lets a driver return
+  // VK_ERROR_OUT_OF_DEVICE_MEMORY above it, not more): NVIDIA reports 4 GiB, which a 67M-triangle mesh's
+  // candidate pool passed (H100 run 5), while its heap is 80 GB. So a larger allocation is tried, and a refusal
+  // names the limit.
+  const bool over_limit = ctx.max_allocation_bytes() && bytes > ctx.max_allocation_bytes();
+  const std::string limit = over_limit ? "above the device's advertised largest allocation of " +
+                                             mib(ctx.max_allocation_bytes()) + " MiB" : "";
   Allocation a;
   VkBufferCreateInfo bci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   bci.size = bytes;
   bci.usage = usage;
   bci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   VkResult r = vkCreateBuffer(ctx.device(), &bci, nullptr, &a.buffer);
-  if (r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY) out_of_memory(r, bytes, name);
+  if (r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY) out_of_memory(r, bytes, name, limit);
   GDMR_VK_CHECK(r);
 
   VkMemoryRequirements req;
@@ -72,7 +76,7 @@ Allocation allocate(VkContext& ctx, VkDeviceSize bytes, VkBufferUsageFlags usage
   r = vkAllocateMemory(ctx.device(), &mai, nullptr, &a.memory);
   if (r != VK_SUCCESS) {
     vkDestroyBuffer(ctx.device(), a.buffer, nullptr);
-    if (r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY) out_of_memory(r, bytes, name);
+    if (r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY) out_of_memory(r, bytes, name, limit);
     GDMR_VK_CHECK(r);
   }
   r = vkBindBufferMemory(ctx.device(), a.buffer, a.memory, 0);
