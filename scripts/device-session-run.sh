@@ -11,7 +11,8 @@
 # Expects .devbin/ (scripts/make-device-bundle.sh, plus bench_backends_base) and .gl/. Results in $OUT, all of them
 # also in $OUT/results.tgz (a device call returns at most 8 files).
 # Knobs: T_TESTS (seconds for step 1, 0 skips it), TESTS_ONLY=1, SKIP_BASE=1, SKIP_PAPER=1, SKIP_VS_TRIANGLE=1,
-# VS_FIRST=1 (step 6 right after step 2, for a call with little device time left).
+# VS_FIRST=1 (step 6 right after step 2, for a call with little device time left), SCALE_ONLY=1 (only the
+# GDMR_LARGEST_AREA run, in GDMR_LARGEST_SECONDS: the largest mesh a card holds).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out="${OUT:-out/device}"
@@ -42,6 +43,14 @@ vs_triangle() {
     echo "vs_triangle exit $?"; tail -1 "$out/vs_triangle_cuda.err"
   fi
 }
+pack() {  # Only 8 files come back from a device call (its README): everything in one archive, beside run.log.
+  tar czf "$out/results.tgz" -C "$out" --exclude results.tgz --exclude run.log . && echo "results in $out/results.tgz"
+}
+if [ "${SCALE_ONLY:-0}" = 1 ]; then
+  bench lake_largest new "${GDMR_LARGEST_SECONDS:-400}" "$GDMR_LARGEST_AREA"
+  pack
+  exit 0
+fi
 # In the order of what matters most: whatever a cut-short call leaves in $OUT comes back.
 bench lake_1m_16m new 70 0.125 0.0079
 [ "${SKIP_BASE:-0}" = 1 ] || bench lake_1m_16m base 70 0.125 0.0079
@@ -70,5 +79,4 @@ bench lake256 new 120 0.000493
 [ -n "${GDMR_LARGEST_AREA:-}" ] && bench lake_largest new 150 "$GDMR_LARGEST_AREA"
 [ "${VS_FIRST:-0}" = 1 ] || vs_triangle
 echo "== end $(date -u +%T)"
-# Only 8 files come back from a device call (its README): everything in one archive, beside the log tee writes.
-tar czf "$out/results.tgz" -C "$out" --exclude results.tgz --exclude run.log . && echo "results in $out/results.tgz"
+pack

@@ -47,7 +47,10 @@ class VulkanBackend final : public GpuBackendFlow<VulkanBackend, VulkanBackendAp
                              "flip_mark", "flip_apply", "flip_link", "mis_claim", "mis_check", "loop_plan",
                              "scan_reduce", "scan_tiles", "scan_emit"})
       pipelines_[name] = std::make_unique<ComputePipeline>(*ctx_, shader_spirv(name), sizeof(PassParams), name);
-    if (opt.profile) log_.enable_profiling(*ctx_);
+    if (opt.profile) {
+      log_.enable_profiling(*ctx_);
+      buf_.set_timer([this](const char* name, std::chrono::steady_clock::time_point t0) { log_.host_time(name, t0); });
+    }
     // Candidates and footprints come back every iteration (hundreds of MiB at tens of millions of triangles):
     // a larger staging buffer on a real GPU means fewer chunked submits per download.
     if (!ctx_->is_cpu()) ctx_->set_staging_bytes(VkDeviceSize(256) << 20);

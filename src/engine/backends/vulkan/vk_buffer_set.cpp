@@ -16,6 +16,18 @@ std::string mib(uint64_t bytes) {
 }
 }  // namespace
 
+VkBufferBox VkBufferSet::allocate(VkDeviceSize bytes, const std::string& name) {
+  const auto t0 = std::chrono::steady_clock::now();
+  VkBufferBox block(*ctx_, bytes, name);
+  time("host: growth, of which allocating", t0);
+  return block;
+}
+void VkBufferSet::release(VkBufferBox& block) {
+  const auto t0 = std::chrono::steady_clock::now();
+  block = VkBufferBox();
+  time("host: growth, of which freeing", t0);
+}
+
 void VkBufferSet::reset(VkContext& ctx, uint64_t budget, uint64_t fixed_bytes) {
   pending_.clear();
   for (auto& b : buf_) b = VkBufferBox();
@@ -63,13 +75,13 @@ VkBufferSet::Pending* VkBufferSet::pending_for(uint32_t b) {
 void VkBufferSet::replace(uint32_t b, VkDeviceSize bytes, VkDeviceSize fallback) {
   Pending* pending = pending_for(b);
   const std::string name = buf_[b].name();
-  buf_[b] = VkBufferBox();
+  release(buf_[b]);
   auto retarget = [&] {
     if (pending) pending->target = buf_[b].handle();
     else pending_.push_back({VkBufferBox(), buf_[b].handle(), 0});
   };
   try {
-    buf_[b] = VkBufferBox(*ctx_, bytes, name);
+    buf_[b] = allocate(bytes, name);
   } catch (...) {
     buf_[b] = VkBufferBox(*ctx_, fallback, name);
     retarget();
@@ -89,7 +101,7 @@ bool VkBufferSet::ensure(uint32_t b, VkDeviceSize bytes, bool keep, bool exact) 
     note_peak();
     return true;
   }
-  VkBufferBox bigger(*ctx_, grown, buf_[b].name());  // throws GpuMemoryError, leaving this buffer intact
+  VkBufferBox bigger = allocate(grown, buf_[b].name());  // throws GpuMemoryError, leaving this buffer intact
   pending_.push_back({std::move(buf_[b]), bigger.handle(), old});
   buf_[b] = std::move(bigger);
   note_peak();
@@ -105,6 +117,7 @@ bool VkBufferSet::shrink_scratch(uint32_t b, VkDeviceSize bytes) {
 
 bool VkBufferSet::flush() {
   if (pending_.empty()) return false;
+  const auto t0 = std::chrono::steady_clock::now();
   ctx_->submit_and_wait([&](VkCommandBuffer cmd) {
     full_barrier(cmd);
     for (const Pending& g : pending_) {
@@ -116,7 +129,10 @@ bool VkBufferSet::flush() {
     }
     full_barrier(cmd);
   });
+  time("host: growth, of which copy + zero-fill submits", t0);
+  const auto t1 = std::chrono::steady_clock::now();
   pending_.clear();
+  time("host: growth, of which freeing", t1);
   return true;
 }
 

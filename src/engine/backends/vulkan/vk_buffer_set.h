@@ -6,7 +6,9 @@
 // never held together). A kept buffer (a mesh array) is flushed at once instead: its old block is held only for
 // its own copy, so a reserve never holds the old blocks of all six mesh arrays at the same time (the peak).
 #pragma once
+#include <chrono>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "vk_buffer.h"
@@ -40,6 +42,11 @@ class VkBufferSet {
   // One submit: every pending copy and zero fill; the old blocks are freed. No-op when nothing is pending.
   bool flush();  // true when something was pending
 
+  // With --profile: where growth spends its time, as host-time records (allocating blocks, freeing them, and the
+  // copy + zero-fill submits), each a part of the backend's "host: buffer growth".
+  using Timer = std::function<void(const char*, std::chrono::steady_clock::time_point)>;
+  void set_timer(Timer timer) { timer_ = std::move(timer); }
+
   uint64_t bytes() const;       // held now by the set (old blocks awaiting a copy excluded)
   uint64_t peak_bytes() const;  // the most held at once since reset, old blocks awaiting a copy included
 
@@ -53,11 +60,17 @@ class VkBufferSet {
   void note_peak();
   Pending* pending_for(uint32_t b);
   void replace(uint32_t b, VkDeviceSize bytes, VkDeviceSize fallback);
+  VkBufferBox allocate(VkDeviceSize bytes, const std::string& name);
+  void release(VkBufferBox& block);
+  void time(const char* what, std::chrono::steady_clock::time_point t0) const {
+    if (timer_) timer_(what, t0);
+  }
 
   VkContext* ctx_ = nullptr;
   uint64_t budget_ = 0, fixed_ = 0, peak_ = 0;
   VkBufferBox buf_[GDMR_NUM_BUFFERS];
   std::vector<Pending> pending_;
+  Timer timer_;
 };
 
 }  // namespace gdmr
