@@ -2,8 +2,8 @@
 # One device call (about 9 minutes, every step under `timeout`) for everything a session needs measured on a GPU,
 # in the order of what matters most (a cut-short call returns what it has in $OUT):
 #  1. every vulkan / cuda test case on this build (bit-identical meshes, staged transfers, resident loop);
-#  2. Lake Superior -q30 in the resident loop at ~1M and ~16M triangles, this build then the baseline (8af161e,
-#     before issues 14 and 17): end to end, GPU passes, fetch, peak device bytes per triangle;
+#  2. Lake Superior -q30 in the resident loop at ~1M and ~16M triangles, this build then the baseline (.devbin/bench_backends_base,
+#     the build the change is measured against): end to end, GPU passes, fetch, peak device bytes per triangle;
 #  3. the CLI end to end (device creation included) at -a20 .. -a0.08 on cpu, cuda and vulkan, and what auto chose;
 #  4. the paper's six domains at -q30, host and device MIS, vulkan and cuda;
 #  5. ~110M triangles, this build then the baseline; ~64M and ~256M (and GDMR_LARGEST_AREA) this build;
@@ -11,7 +11,7 @@
 # Expects .devbin/ (scripts/make-device-bundle.sh, plus bench_backends_base) and .gl/. Results in $OUT, all of them
 # also in $OUT/results.tgz (a device call returns at most 8 files).
 # Knobs: T_TESTS (seconds for step 1, 0 skips it), TESTS_ONLY=1, SKIP_BASE=1, SKIP_PAPER=1, SKIP_VS_TRIANGLE=1,
-# VS_FIRST=1 (step 6 right after step 2, for a call with little device time left), SCALE_ONLY=1 (only the
+# SKIP_BASE_110=1 (no baseline at 110M), VS_FIRST=1 (step 6 right after step 2, for a call with little device time left), SCALE_ONLY=1 (only the
 # GDMR_LARGEST_AREA run, in GDMR_LARGEST_SECONDS: the largest mesh a card holds).
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -73,7 +73,7 @@ if [ "${SKIP_PAPER:-0}" != 1 ]; then
   echo "exit $?"; tail -30 "$out/paper_q30_device.md"
 fi
 bench lake110 new 100 0.00115
-[ "${SKIP_BASE:-0}" = 1 ] || bench lake110 base 100 0.00115
+[ "${SKIP_BASE:-0}" = 1 ] || [ "${SKIP_BASE_110:-0}" = 1 ] || bench lake110 base 100 0.00115
 bench lake64 new 70 0.00197
 bench lake256 new 120 0.000493
 [ -n "${GDMR_LARGEST_AREA:-}" ] && bench lake_largest new 150 "$GDMR_LARGEST_AREA"
