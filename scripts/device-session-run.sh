@@ -12,7 +12,8 @@
 # also in $OUT/results.tgz (a device call returns at most 8 files).
 # Knobs: T_TESTS (seconds for step 1, 0 skips it), TESTS_ONLY=1, SKIP_BASE=1, SKIP_PAPER=1, SKIP_VS_TRIANGLE=1,
 # SKIP_BASE_110=1 (no baseline at 110M), VS_FIRST=1 (step 6 right after step 2, for a call with little device time left), SCALE_ONLY=1 (only the
-# GDMR_LARGEST_AREA run, in GDMR_LARGEST_SECONDS: the largest mesh a card holds).
+# GDMR_LARGEST_AREA run, in GDMR_LARGEST_SECONDS, on LARGEST_BACKENDS: the largest mesh a card holds),
+# REPEAT_16M=1 (the 1M/16M pair twice, for the spread).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out="${OUT:-out/device}"
@@ -25,12 +26,12 @@ if [ "${T_TESTS:-150}" != 0 ]; then
 fi
 [ "${TESTS_ONLY:-0}" = 1 ] && exit 0
 common=(--mis device --batch 8 --check-distinct --cgal-max-triangles 0 --cpu-max-triangles 0)
-bench() {  # bench NAME BUILD SECONDS AREA...
+bench() {  # bench NAME BUILD SECONDS AREA...   (BENCH_BACKENDS: cuda,vulkan unless set)
   local name=$1 build=$2 secs=$3 bin=./.devbin/bench_backends
   shift 3
   [ "$build" = base ] && bin=./.devbin/bench_backends_base
   echo "== $name $build $(date -u +%T)"
-  timeout "$secs" "$bin" assets/lake_superior.poly 30 "$@" --backends cuda,vulkan "${common[@]}" \
+  timeout "$secs" "$bin" assets/lake_superior.poly 30 "$@" --backends "${BENCH_BACKENDS:-cuda,vulkan}" "${common[@]}" \
     --csv "$out/${name}_$build.csv" > "$out/${name}_$build.md" 2>&1
   echo "exit $?"; grep -E "^\|" "$out/${name}_$build.md" | tail -4
 }
@@ -44,16 +45,23 @@ vs_triangle() {
   fi
 }
 pack() {  # Only 8 files come back from a device call (its README): everything in one archive, beside run.log.
-  tar czf "$out/results.tgz" -C "$out" --exclude results.tgz --exclude run.log . && echo "results in $out/results.tgz"
+  # Written to /tmp first ("file changed as we read it" otherwise), then the loose files go: they would crowd out
+  # the archive, as they did in run 6.
+  tar czf /tmp/results.tgz -C "$out" --exclude results.tgz --exclude run.log . && mv /tmp/results.tgz "$out/" &&
+    find "$out" -type f ! -name results.tgz ! -name run.log -delete && echo "results in $out/results.tgz"
 }
 if [ "${SCALE_ONLY:-0}" = 1 ]; then
-  bench lake_largest new "${GDMR_LARGEST_SECONDS:-400}" "$GDMR_LARGEST_AREA"
+  BENCH_BACKENDS="${LARGEST_BACKENDS:-cuda,vulkan}" bench lake_largest new "${GDMR_LARGEST_SECONDS:-400}" "$GDMR_LARGEST_AREA"
   pack
   exit 0
 fi
 # In the order of what matters most: whatever a cut-short call leaves in $OUT comes back.
 bench lake_1m_16m new 70 0.125 0.0079
 [ "${SKIP_BASE:-0}" = 1 ] || bench lake_1m_16m base 70 0.125 0.0079
+if [ "${REPEAT_16M:-0}" = 1 ]; then  # a second pair, for the run-to-run spread
+  bench lake_1m_16m_again new 70 0.125 0.0079
+  [ "${SKIP_BASE:-0}" = 1 ] || bench lake_1m_16m_again base 70 0.125 0.0079
+fi
 [ "${VS_FIRST:-0}" = 1 ] && vs_triangle
 echo "== crossover: the CLI end to end (device creation included), wall seconds $(date -u +%T)"
 for a in 20 5 1.25 0.3 0.08; do
@@ -76,7 +84,7 @@ bench lake110 new 100 0.00115
 [ "${SKIP_BASE:-0}" = 1 ] || [ "${SKIP_BASE_110:-0}" = 1 ] || bench lake110 base 100 0.00115
 bench lake64 new 70 0.00197
 bench lake256 new 120 0.000493
-[ -n "${GDMR_LARGEST_AREA:-}" ] && bench lake_largest new 150 "$GDMR_LARGEST_AREA"
+[ -n "${GDMR_LARGEST_AREA:-}" ] && BENCH_BACKENDS="${LARGEST_BACKENDS:-cuda,vulkan}" bench lake_largest new "${GDMR_LARGEST_SECONDS:-150}" "$GDMR_LARGEST_AREA"
 [ "${VS_FIRST:-0}" = 1 ] || vs_triangle
 echo "== end $(date -u +%T)"
 pack

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "core/geometry.h"
-#include "refine/sizing_field.h"
+#include "refine/size_estimate.h"
 
 #ifdef GDMR_HAVE_VULKAN
 #include "backends/vulkan/vk_backend.h"
@@ -102,19 +102,7 @@ bool has_hardware_vulkan_device() {
 bool auto_may_use_gpu() { return may_have_gpu(); }
 
 uint64_t expected_refined_triangles(const Mesh& initial, const RefineOptions& opt) {
-  double total = 0;
-  for (uint32_t t = 0; t < initial.num_triangles(); ++t) {
-    const double area = 0.5 * std::fabs(area2(initial.points[initial.v(t, 0)], initial.points[initial.v(t, 1)],
-                                              initial.points[initial.v(t, 2)]));
-    double bound = opt.max_area > 0 ? opt.max_area : INFINITY;
-    if (opt.regional_areas && initial.tri_region[t] < initial.regions.size()) {
-      const double r = initial.regions[initial.tri_region[t]].max_area;
-      if (r > 0) bound = std::min(bound, r);
-    }
-    if (opt.sizing) bound = std::min(bound, 0.433 * opt.sizing->min_h() * opt.sizing->min_h());  // equilateral
-    total += std::isfinite(bound) ? std::max(1.0, 1.55 * area / bound) : 16.0;
-  }
-  return static_cast<uint64_t>(std::min(total, 1e18));
+  return estimate_refined_size(initial, opt).triangles;
 }
 
 std::unique_ptr<Backend> make_backend(const BackendRequest& req, std::string& why_not) {

@@ -25,10 +25,7 @@ const std::vector<std::string>& backend_names();
 // /dev/dri/renderD*, no /dev/nvidia<N>), decided without loading any driver.
 bool auto_may_use_gpu();
 
-// The refined mesh's size `auto` expects from the initial mesh and the bounds: about 1.55 triangles per area
-// bound of domain (Lake Superior -q30 with -a from 1 to 0.0079: 1.53-1.54), per triangle of the initial mesh under
-// its own bound (global -a, regional -a, sizing field); a triangle under no area bound counts as 16 (a
-// quality-only mesh grows with its features, not its area).
+// The refined mesh's size `auto` expects from the initial mesh and the bounds (refine/size_estimate.h).
 uint64_t expected_refined_triangles(const Mesh& initial, const RefineOptions& opt);
 // Below this many expected triangles `auto` takes the cpu backend: the GPU's start (driver, device, pipelines)
 // and per-iteration latency cost more than the serial run (docs/BENCHMARKS.md, "Where auto switches to the GPU";

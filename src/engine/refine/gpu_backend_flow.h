@@ -23,6 +23,7 @@
 #include "gpu_host.h"
 #include "mis.h"
 #include "segment_rules.h"
+#include "size_estimate.h"
 
 namespace gdmr {
 
@@ -207,6 +208,7 @@ class GpuBackendFlow : public Api {
     epoch_ = 0;
     claims_dirty_ = Host::kClaimsStartDirty;
     growth_ = ResidentGrowth{};
+    if (const SizeEstimate e = estimate_refined_size(mesh, opt); e.area_bounded) growth_.expected_triangles = e.triangles;
     params_ = Params{};
     set_rule_params(params_, opt);
     params_.num_segments = ns_;

@@ -125,6 +125,9 @@ struct ResidentGrowth {
   // the most footprint entries per candidate seen (the footprint pool follows it).
   uint64_t candidates = UINT64_MAX, winners = UINT64_MAX;
   double footprint_per_candidate = 8;
+  // The refined mesh's size where the bounds tell it up front (refine/size_estimate.h: an area bound on every
+  // initial triangle), 0 where they do not or where reserving it failed: the first reserve sizes the arrays for it.
+  uint64_t expected_triangles = 0;
   // After a halt that asked for pools of `cands` candidates or records of `wins` winners: never sized below that.
   void demand(uint64_t cands, uint64_t wins) {
     if (candidates != UINT64_MAX) candidates = std::max(candidates, cands);
@@ -136,8 +139,11 @@ struct ResidentGrowth {
   }
   double headroom(uint32_t iterations) const { return std::clamp(std::pow(per_iteration, double(iterations)), 1.0, 16.0); }
 };
+// Area-bounded runs expected to reach this many triangles get their arrays at the expected size at once.
+inline constexpr uint64_t kPresizeMinTriangles = uint64_t(1) << 21;
+
 template <class B>
-ResidentCapacity reserve_resident(B& b, uint32_t iterations, const ResidentGrowth& growth) {
+ResidentCapacity reserve_resident(B& b, uint32_t iterations, ResidentGrowth& growth) {
   const uint64_t nt = b.num_triangles(), nv = b.num_vertices();
   const uint64_t limit = resident_triangle_limit(b.max_dispatch_items());
   if (nt > limit) resident_too_large(nt, limit);
@@ -146,6 +152,20 @@ ResidentCapacity reserve_resident(B& b, uint32_t iterations, const ResidentGrowt
   // peak device memory of a run is its last reservation (H100, Lake Superior 110M: with 2x headroom CUDA held
   // 760 B/triangle, 79 GB). A batch that needs more halts for it and grows by what its next iteration needs.
   const double f = std::min(growth.headroom(iterations), 1.0 + std::max(0.1, double(2u << 20) / std::max<uint64_t>(nt, 1)));
+  // Where the final size is known (an area bound everywhere), the arrays are reserved for it (2% over, the
+  // vertices by Euler's V ~ T/2) before the first batch: one allocation per array instead of a dozen growth steps,
+  // each a new block and a copy (Vulkan on an H100 spent 3.5 of its 6 s at 109M triangles in them, run 6) and the
+  // old block held beside the new one (the peak). The estimate stays good to a few percent on such runs; when it is
+  // short the device halts for more as before, and when the memory is not there it is dropped.
+  if (growth.expected_triangles >= kPresizeMinTriangles && growth.expected_triangles > nt) {
+    const double e = double(growth.expected_triangles);
+    try {
+      b.reserve(static_cast<uint32_t>(std::min<double>(std::max<double>(nv * f, 0.51 * e + nv) + 1024, GDMR_NONE - 1)),
+                static_cast<uint32_t>(std::min<double>(std::max<double>(nt * f, 1.02 * e) + 1024, double(limit))), true);
+    } catch (const LimitError&) {
+      growth.expected_triangles = 0;  // grow as the mesh does
+    }
+  }
   try {
     b.reserve(static_cast<uint32_t>(std::min<double>(nv * f + 1024, GDMR_NONE - 1)),
               static_cast<uint32_t>(std::min<double>(nt * f + 1024, double(limit))), true);
