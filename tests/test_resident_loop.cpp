@@ -402,6 +402,24 @@ TEST_P(ResidentRuns, BuffersGrowInsideABatch) {
   expect_mode(r, true, "growth on " + GetParam());
 }
 
+// An area-bounded run reserves its arrays for the size it expects (refine/size_estimate.h) before the first batch
+// (large runs only; GDMR_PRESIZE_MIN_TRIANGLES=0 takes this 60 000-triangle one): the same mesh, with fewer halts
+// for room than growing as the mesh does.
+TEST_P(ResidentRuns, PresizedArraysNeedFewerGrowthHalts) {
+  GDMR_SKIP_IF_UNAVAILABLE(GetParam());
+  const RefineOptions opt = device_mis(30, 2);
+  const Outcome& ref = reference("lake_superior_coarse_q30_a2", "lake_superior_coarse", opt);
+  const Outcome grown = refine(GetParam(), "lake_superior_coarse", opt);
+  ASSERT_EQ(setenv("GDMR_PRESIZE_MIN_TRIANGLES", "0", 1), 0);
+  const Outcome presized = refine(GetParam(), "lake_superior_coarse", opt);
+  unsetenv("GDMR_PRESIZE_MIN_TRIANGLES");
+  const std::string what = "presized arrays on " + GetParam();
+  EXPECT_LT(presized.report.resident_submits, grown.report.resident_submits) << what;
+  expect_same_outcome(ref.report, presized.report, what);
+  expect_same_mesh(ref.mesh, presized.mesh, what);
+  expect_mode(presized, true, what);
+}
+
 // The mesh's upload and fetch through the chunked staging slots (refine/gpu_host.h; meshes of 16 MiB and more
 // take them, GDMR_STAGED_TRANSFER_MIN=0 sends this small one through them) give the same mesh.
 TEST_P(ResidentRuns, StagedTransfersKeepTheMesh) {

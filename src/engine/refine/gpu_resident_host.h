@@ -139,8 +139,12 @@ struct ResidentGrowth {
   }
   double headroom(uint32_t iterations) const { return std::clamp(std::pow(per_iteration, double(iterations)), 1.0, 16.0); }
 };
-// Area-bounded runs expected to reach this many triangles get their arrays at the expected size at once.
-inline constexpr uint64_t kPresizeMinTriangles = uint64_t(1) << 21;
+// Area-bounded runs expected to reach this many triangles (2^21; GDMR_PRESIZE_MIN_TRIANGLES sets it, for the
+// tests) get their arrays at the expected size at once.
+inline uint64_t resident_presize_min_triangles() {
+  const char* e = std::getenv("GDMR_PRESIZE_MIN_TRIANGLES");
+  return e && *e ? std::strtoull(e, nullptr, 10) : uint64_t(1) << 21;
+}
 
 template <class B>
 ResidentCapacity reserve_resident(B& b, uint32_t iterations, ResidentGrowth& growth) {
@@ -157,7 +161,7 @@ ResidentCapacity reserve_resident(B& b, uint32_t iterations, ResidentGrowth& gro
   // each a new block and a copy (Vulkan on an H100 spent 3.5 of its 6 s at 109M triangles in them, run 6) and the
   // old block held beside the new one (the peak). The estimate stays good to a few percent on such runs; when it is
   // short the device halts for more as before, and when the memory is not there it is dropped.
-  if (growth.expected_triangles >= kPresizeMinTriangles && growth.expected_triangles > nt) {
+  if (growth.expected_triangles >= resident_presize_min_triangles() && growth.expected_triangles > nt) {
     const double e = double(growth.expected_triangles);
     try {
       b.reserve(static_cast<uint32_t>(std::min<double>(std::max<double>(nv * f, 0.51 * e + nv) + 1024, GDMR_NONE - 1)),
@@ -202,9 +206,14 @@ ResidentCapacity reserve_resident(B& b, uint32_t iterations, ResidentGrowth& gro
   };
   const uint64_t pool = expect(growth.candidates), wins = std::min(pool, expect(growth.winners));
   const uint64_t fp = static_cast<uint64_t>(double(pool) * growth.footprint_per_candidate);
-  b.shrink_scratch(GDMR_BUF_CANDS, 56 * pool);
-  b.shrink_scratch(GDMR_BUF_FOOTPRINT, 4 * fp);
-  b.shrink_scratch(GDMR_BUF_WINNERS, 16 * wins);
+  // Presized arrays (above) hold still, so the peak is theirs plus the pools at their largest, and a pool kept
+  // at its largest costs nothing more: it is not shrunk, saving a free and a new block each batch (Vulkan's
+  // allocations and frees, nearly all of them the pools', took 1.7 of its 3.9 s at 109M triangles on an H100, run 7).
+  if (growth.expected_triangles < resident_presize_min_triangles()) {
+    b.shrink_scratch(GDMR_BUF_CANDS, 56 * pool);
+    b.shrink_scratch(GDMR_BUF_FOOTPRINT, 4 * fp);
+    b.shrink_scratch(GDMR_BUF_WINNERS, 16 * wins);
+  }
   try {
     b.ensure(GDMR_BUF_CANDS, 56 * pool, true);
     b.ensure(GDMR_BUF_FOOTPRINT, 4 * fp, true);
