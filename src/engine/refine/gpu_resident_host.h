@@ -206,14 +206,11 @@ ResidentCapacity reserve_resident(B& b, uint32_t iterations, ResidentGrowth& gro
   };
   const uint64_t pool = expect(growth.candidates), wins = std::min(pool, expect(growth.winners));
   const uint64_t fp = static_cast<uint64_t>(double(pool) * growth.footprint_per_candidate);
-  // Presized arrays (above) hold still, so the peak is theirs plus the pools at their largest, and a pool kept
-  // at its largest costs nothing more: it is not shrunk, saving a free and a new block each batch (Vulkan's
-  // allocations and frees, nearly all of them the pools', took 1.7 of its 3.9 s at 109M triangles on an H100, run 7).
-  if (growth.expected_triangles < resident_presize_min_triangles()) {
-    b.shrink_scratch(GDMR_BUF_CANDS, 56 * pool);
-    b.shrink_scratch(GDMR_BUF_FOOTPRINT, 4 * fp);
-    b.shrink_scratch(GDMR_BUF_WINNERS, 16 * wins);
-  }
+  // (Keeping the pools at their largest when the arrays are presized saved Vulkan 0.6 s of 3.9 at 109M triangles
+  // on an H100 but raised the peak to 196-201 B/triangle, past the 200 of issue 17: run 8, docs/BENCHMARKS.md.)
+  b.shrink_scratch(GDMR_BUF_CANDS, 56 * pool);
+  b.shrink_scratch(GDMR_BUF_FOOTPRINT, 4 * fp);
+  b.shrink_scratch(GDMR_BUF_WINNERS, 16 * wins);
   try {
     b.ensure(GDMR_BUF_CANDS, 56 * pool, true);
     b.ensure(GDMR_BUF_FOOTPRINT, 4 * fp, true);
