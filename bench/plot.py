@@ -294,7 +294,9 @@ def plot_scale(path, png):
     for r in rows:
         tri, sec = int(r["triangles"]), float(r["seconds"])
         tps = float(r["tri_per_s"]) if r.get("tri_per_s") else tri / sec
-        bpt = float(r["device_bytes_per_triangle"]) if r.get("device_bytes_per_triangle") else 0.0
+        # The peak where the row has it (bench_backends since H100 run 5), else what was held at the end.
+        key = "peak_device_bytes_per_triangle" if r.get("peak_device_bytes_per_triangle") else "device_bytes_per_triangle"
+        bpt = float(r[key]) if r.get(key) else 0.0
         series.setdefault((r["backend"], domain_of(r)), []).append((tri, sec, tps, bpt, "FAILED" in r["status"]))
     fig, (ax, bx, cx) = plt.subplots(1, 3, figsize=(18, 5.4))
     for (backend, domain), pts in sorted(series.items()):
@@ -320,7 +322,7 @@ def plot_scale(path, png):
     bx.set_ylabel("million triangles per second, end to end")
     bx.set_title("Throughput")
     cx.set_xscale("log")
-    cx.set_ylabel("device bytes per triangle (held at the end of the run)")
+    cx.set_ylabel("device bytes per triangle (peak; older rows: held at the end)")
     cx.set_title("Device memory")
     for a in (ax, bx, cx):
         a.set_xlabel("triangles")
