@@ -104,39 +104,6 @@ TEST(GpuTransfer, UploadThenDownloadRestoresEveryArray) {
     }
 }
 
-// The fetch's overlap (GpuMeshSizing): the downloads start while the arrays are still being zero-filled on their
-// own threads, and a chunk is copied in only once its array is resized. A copy that overtook its array's zero fill
-// would be wiped by it, so every byte arriving shows the order held (arrays of tens of MiB, so the fills take a
-// while; small slots, so chunks of every array wait in turn). Without the wait this fails.
-TEST(GpuTransfer, DownloadsOverlappingTheSizingLandInPlace) {
-  for (const uint32_t nslots : {2u, 4u}) {
-    const uint32_t nv = 1500007, nt = 3000017;
-    Mesh src = sample_mesh(nv, nt);
-    std::vector<std::vector<uint8_t>> device(GDMR_NUM_BUFFERS);
-    for (const GpuArrayTransfer& a : gpu_mesh_arrays(src)) {
-      device[a.buffer].resize(a.bytes);
-      std::memcpy(device[a.buffer].data(), a.host, a.bytes);
-    }
-    FakeStaging st(device, uint64_t(1) << 20, nslots);
-    Mesh out;
-    {
-      GpuMeshSizing sizing(out, nv, nt, 3);
-      const std::vector<GpuArrayTransfer> arrays = sizing.transfers();
-      ASSERT_EQ(gpu_transfer_bytes(arrays), gpu_transfer_bytes(gpu_mesh_arrays(src)));
-      gpu_download_arrays(st, arrays, 3, [&](uint32_t k) { sizing.ready(k); });
-    }
-    const std::string what = std::to_string(nslots) + " slots";
-    ASSERT_EQ(out.num_vertices(), nv) << what;
-    ASSERT_EQ(out.num_triangles(), nt) << what;
-    EXPECT_EQ(std::memcmp(out.points.data(), src.points.data(), src.points.size() * sizeof(Vec2)), 0) << what;
-    EXPECT_TRUE(out.vert_kind == src.vert_kind) << what;
-    EXPECT_TRUE(out.tri_v == src.tri_v) << what;
-    EXPECT_TRUE(out.tri_n == src.tri_n) << what;
-    EXPECT_TRUE(out.tri_seg == src.tri_seg) << what;
-    EXPECT_TRUE(out.tri_region == src.tri_region) << what;
-  }
-}
-
 TEST(GpuTransfer, EmptyMeshAndParallelMemcpy) {
   std::vector<std::vector<uint8_t>> device(GDMR_NUM_BUFFERS);
   FakeStaging st(device, 4096, 2);

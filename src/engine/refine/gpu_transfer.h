@@ -161,72 +161,24 @@ inline void gpu_prefault(std::span<const std::pair<char*, size_t>> ranges, unsig
 #endif
 }
 
-// The fetch's host arrays for `nv` vertices and `nt` triangles, sized in the background: the constructor gives all
-// six fresh storage and faults their pages in on `threads` threads, then starts the six resizes (their zero fill,
-// one thread each, the longest part of sizing); transfers() lists the arrays at their final sizes at once (the
-// storage is reserved, so the addresses hold), and ready(k) waits until array k (gpu_mesh_arrays order) is resized
-// and may be written. So the downloads start while the arrays are still being zero-filled, and each chunk waits
-// only for its own array. The destructor waits for all six.
-class GpuMeshSizing {
- public:
-  GpuMeshSizing(Mesh& out, uint32_t nv, uint32_t nt, unsigned threads) : out_(out), nv_(nv), nt_(nt) {
-    const size_t n3 = 3 * size_t(nt);
-    const std::pair<char*, size_t> ranges[kArrays] = {
-        gpu_fresh_storage(out.points, nv),  gpu_fresh_storage(out.vert_kind, nv), gpu_fresh_storage(out.tri_v, n3),
-        gpu_fresh_storage(out.tri_n, n3),   gpu_fresh_storage(out.tri_seg, n3),   gpu_fresh_storage(out.tri_region, nt)};
-    gpu_prefault(ranges, threads);
-    for (uint32_t k = 0; k < kArrays; ++k) {
-      try {
-        resizers_[k] = std::thread([this, k] { resize(k); });
-      } catch (const std::system_error&) {
-        resize(k);  // no thread to be had: on this one
-      }
-    }
-  }
-  ~GpuMeshSizing() { join(); }
-  GpuMeshSizing(const GpuMeshSizing&) = delete;
-  GpuMeshSizing& operator=(const GpuMeshSizing&) = delete;
-
-  std::vector<GpuArrayTransfer> transfers() const {
-    const uint64_t n3 = 3 * uint64_t(nt_);
-    return {{GDMR_BUF_POINTS, out_.points.data(), nv_ * sizeof(Vec2)},
-            {GDMR_BUF_VERT_KIND, out_.vert_kind.data(), uint64_t(nv_) * 4},
-            {GDMR_BUF_TRI_V, out_.tri_v.data(), n3 * 4},
-            {GDMR_BUF_TRI_N, out_.tri_n.data(), n3 * 4},
-            {GDMR_BUF_TRI_SEG, out_.tri_seg.data(), n3 * 4},
-            {GDMR_BUF_TRI_REGION, out_.tri_region.data(), uint64_t(nt_) * 4}};
-  }
-  void ready(uint32_t k) const { done_[k].wait(false, std::memory_order_acquire); }
-  void join() {
-    for (auto& t : resizers_)
-      if (t.joinable()) t.join();
-  }
-
- private:
-  static constexpr uint32_t kArrays = 6;
-  void resize(uint32_t k) {
-    const size_t n3 = 3 * size_t(nt_);
-    switch (k) {  // within the reserved capacity: no reallocation, so transfers()' addresses stay right
-      case 0: out_.points.resize(nv_); break;
-      case 1: out_.vert_kind.resize(nv_); break;
-      case 2: out_.tri_v.resize(n3); break;
-      case 3: out_.tri_n.resize(n3); break;
-      case 4: out_.tri_seg.resize(n3); break;
-      case 5: out_.tri_region.resize(nt_); break;
-    }
-    done_[k].store(true, std::memory_order_release);
-    done_[k].notify_all();
-  }
-
-  Mesh& out_;
-  uint32_t nv_, nt_;
-  std::thread resizers_[kArrays];
-  std::atomic<bool> done_[kArrays] = {};
-};
-
-// Sizes the fetch's host arrays for `nv` vertices and `nt` triangles and waits until they are (GpuMeshSizing).
+// Sizes the fetch's host arrays for `nv` vertices and `nt` triangles: fresh storage for all six, its pages
+// faulted in on `threads` threads, then the six resizes (their zero fill) on six.
 inline void gpu_size_mesh_arrays(Mesh& out, uint32_t nv, uint32_t nt, unsigned threads) {
-  GpuMeshSizing(out, nv, nt, threads).join();
+  const size_t n3 = 3 * size_t(nt);
+  const std::pair<char*, size_t> ranges[] = {
+      gpu_fresh_storage(out.tri_v, n3),   gpu_fresh_storage(out.tri_n, n3),   gpu_fresh_storage(out.tri_seg, n3),
+      gpu_fresh_storage(out.points, nv),  gpu_fresh_storage(out.tri_region, nt), gpu_fresh_storage(out.vert_kind, nv)};
+  gpu_prefault(ranges, threads);
+  gpu_parallel_for(6, threads, [&](size_t k) {
+    switch (k) {
+      case 0: out.tri_v.resize(n3); break;
+      case 1: out.tri_n.resize(n3); break;
+      case 2: out.tri_seg.resize(n3); break;
+      case 3: out.points.resize(nv); break;
+      case 4: out.tri_region.resize(nt); break;
+      case 5: out.vert_kind.resize(nv); break;
+    }
+  });
 }
 
 inline uint64_t gpu_transfer_bytes(std::span<const GpuArrayTransfer> arrays) {
@@ -242,31 +194,24 @@ inline uint64_t gpu_transfer_bytes(std::span<const GpuArrayTransfer> arrays) {
 // are issued in order from the calling thread; the host-side copies of a chunk run on `threads` threads while the
 // device works on the chunks after it.
 struct GpuChunk {
-  uint32_t buffer, array;  // array: its index in `arrays`
+  uint32_t buffer;
   char* host;
   uint64_t offset, bytes;
 };
 inline std::vector<GpuChunk> gpu_chunks(std::span<const GpuArrayTransfer> arrays, uint64_t chunk) {
   std::vector<GpuChunk> out;
-  for (uint32_t k = 0; k < arrays.size(); ++k) {
-    const GpuArrayTransfer& a = arrays[k];
+  for (const GpuArrayTransfer& a : arrays)
     for (uint64_t off = 0; off < a.bytes; off += chunk)
-      out.push_back({a.buffer, k, static_cast<char*>(a.host) + off, off, std::min(chunk, a.bytes - off)});
-  }
+      out.push_back({a.buffer, static_cast<char*>(a.host) + off, off, std::min(chunk, a.bytes - off)});
   return out;
 }
-// `ready(k)` returns once array k may be written (GpuMeshSizing::ready; by default at once).
-struct GpuArraysReady {
-  void operator()(uint32_t) const {}
-};
-template <class X, class Ready = GpuArraysReady>
-void gpu_download_arrays(X& x, std::span<const GpuArrayTransfer> arrays, unsigned threads, Ready&& ready = {}) {
+template <class X>
+void gpu_download_arrays(X& x, std::span<const GpuArrayTransfer> arrays, unsigned threads) {
   const std::vector<GpuChunk> chunks = gpu_chunks(arrays, x.slot_bytes());
   const size_t slots = x.slots();
-  auto drain = [&](size_t j) {  // chunk j: wait for its slot and its array, and copy it into place
+  auto drain = [&](size_t j) {  // chunk j: wait for its slot and copy it into place
     const uint32_t s = static_cast<uint32_t>(j % slots);
     x.wait(s);
-    ready(chunks[j].array);
     gpu_parallel_memcpy(chunks[j].host, x.host(s), chunks[j].bytes, threads);
   };
   for (size_t i = 0; i < chunks.size(); ++i) {
@@ -302,19 +247,17 @@ void gpu_upload_mesh(Mesh& mesh, Slots&& slots, Plain&& plain) {
   gpu_upload_arrays(slots(total), arrays, gpu_transfer_threads());
 }
 // The fetch also sizes the host arrays (on several threads) for `nv` vertices and `nt` triangles.
-// Large meshes overlap the two: the downloads start while the arrays are zero-filled (GpuMeshSizing).
 template <class Slots, class Plain>
 void gpu_fetch_mesh(Mesh& out, uint32_t nv, uint32_t nt, Slots&& slots, Plain&& plain) {
   const unsigned threads = gpu_transfer_threads();
-  GpuMeshSizing sizing(out, nv, nt, threads);
-  const std::vector<GpuArrayTransfer> arrays = sizing.transfers();
+  gpu_size_mesh_arrays(out, nv, nt, threads);
+  const std::vector<GpuArrayTransfer> arrays = gpu_mesh_arrays(out);
   const uint64_t total = gpu_transfer_bytes(arrays);
   if (total == 0 || total < gpu_staged_transfer_min_bytes()) {
-    sizing.join();
     for (const GpuArrayTransfer& a : arrays) plain(a);
     return;
   }
-  gpu_download_arrays(slots(total), arrays, threads, [&](uint32_t k) { sizing.ready(k); });
+  gpu_download_arrays(slots(total), arrays, threads);
 }
 
 // Grows every per-vertex and per-triangle buffer of either host for `vertices` and `triangles` (b.ensure(buffer,
