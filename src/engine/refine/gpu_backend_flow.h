@@ -81,7 +81,8 @@ class GpuBackendFlow : public Api {
     host().step("fetch", [&] {
       const auto t0 = std::chrono::steady_clock::now();
       gpu_fetch_mesh(out, nv_, nt_, [&](uint64_t total) -> auto& { return host().staging(total); },
-                     [&](const GpuArrayTransfer& a) { host().download_bytes(a.buffer, a.host, a.bytes); });
+                     [&](const GpuArrayTransfer& a) { host().download_bytes(a.buffer, a.host, a.bytes); },
+                     [&](const char* name, std::chrono::steady_clock::time_point t) { host().host_time(name, t); });
       host().host_time("host: fetch (host arrays + download)", t0);
     });
   }

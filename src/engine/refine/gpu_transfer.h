@@ -205,14 +205,23 @@ inline std::vector<GpuChunk> gpu_chunks(std::span<const GpuArrayTransfer> arrays
       out.push_back({a.buffer, static_cast<char*>(a.host) + off, off, std::min(chunk, a.bytes - off)});
   return out;
 }
-template <class X>
-void gpu_download_arrays(X& x, std::span<const GpuArrayTransfer> arrays, unsigned threads) {
+// `time(name, t0)` (a host's profile record; by default nothing) learns where a download's time goes: waiting for
+// the device's copies into the slots, and copying out of them.
+struct GpuNoTimer {
+  void operator()(const char*, std::chrono::steady_clock::time_point) const {}
+};
+template <class X, class Timer = GpuNoTimer>
+void gpu_download_arrays(X& x, std::span<const GpuArrayTransfer> arrays, unsigned threads, Timer&& time = {}) {
   const std::vector<GpuChunk> chunks = gpu_chunks(arrays, x.slot_bytes());
   const size_t slots = x.slots();
   auto drain = [&](size_t j) {  // chunk j: wait for its slot and copy it into place
     const uint32_t s = static_cast<uint32_t>(j % slots);
+    const auto t0 = std::chrono::steady_clock::now();
     x.wait(s);
+    time("host: fetch, of which waiting for the device's copies", t0);
+    const auto t1 = std::chrono::steady_clock::now();
     gpu_parallel_memcpy(chunks[j].host, x.host(s), chunks[j].bytes, threads);
+    time("host: fetch, of which copying out of the slots", t1);
   };
   for (size_t i = 0; i < chunks.size(); ++i) {
     if (i >= slots) drain(i - slots);
@@ -247,17 +256,20 @@ void gpu_upload_mesh(Mesh& mesh, Slots&& slots, Plain&& plain) {
   gpu_upload_arrays(slots(total), arrays, gpu_transfer_threads());
 }
 // The fetch also sizes the host arrays (on several threads) for `nv` vertices and `nt` triangles.
-template <class Slots, class Plain>
-void gpu_fetch_mesh(Mesh& out, uint32_t nv, uint32_t nt, Slots&& slots, Plain&& plain) {
+// With `time`, as gpu_download_arrays, plus the sizing.
+template <class Slots, class Plain, class Timer = GpuNoTimer>
+void gpu_fetch_mesh(Mesh& out, uint32_t nv, uint32_t nt, Slots&& slots, Plain&& plain, Timer&& time = {}) {
   const unsigned threads = gpu_transfer_threads();
+  const auto t0 = std::chrono::steady_clock::now();
   gpu_size_mesh_arrays(out, nv, nt, threads);
+  time("host: fetch, of which sizing the host arrays", t0);
   const std::vector<GpuArrayTransfer> arrays = gpu_mesh_arrays(out);
   const uint64_t total = gpu_transfer_bytes(arrays);
   if (total == 0 || total < gpu_staged_transfer_min_bytes()) {
     for (const GpuArrayTransfer& a : arrays) plain(a);
     return;
   }
-  gpu_download_arrays(slots(total), arrays, threads);
+  gpu_download_arrays(slots(total), arrays, threads, time);
 }
 
 // Grows every per-vertex and per-triangle buffer of either host for `vertices` and `triangles` (b.ensure(buffer,
