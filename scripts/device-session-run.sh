@@ -51,7 +51,8 @@ pack() {  # Only 8 files come back from a device call (its README): everything i
     find "$out" -type f ! -name results.tgz ! -name run.log -delete && echo "results in $out/results.tgz"
 }
 if [ "${SCALE_ONLY:-0}" = 1 ]; then
-  BENCH_BACKENDS="${LARGEST_BACKENDS:-cuda,vulkan}" bench lake_largest new "${GDMR_LARGEST_SECONDS:-400}" "$GDMR_LARGEST_AREA"
+  # shellcheck disable=SC2086  # several areas may be given, space-separated
+  BENCH_BACKENDS="${LARGEST_BACKENDS:-cuda,vulkan}" bench lake_largest new "${GDMR_LARGEST_SECONDS:-400}" $GDMR_LARGEST_AREA
   pack
   exit 0
 fi

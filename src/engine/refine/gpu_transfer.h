@@ -181,6 +181,62 @@ inline void gpu_size_mesh_arrays(Mesh& out, uint32_t nv, uint32_t nt, unsigned t
   });
 }
 
+// The fetch's host arrays, sized ahead on a background thread while the device refines. Sizing fresh arrays (the
+// page faults, the kernel's zeroing, the zero fill) was 58% of the fetch at 109M triangles on an H100 (run 10),
+// and an area-bounded run's size is known to a few percent before it starts (refine/size_estimate.h): start()
+// sizes a spare set of the six arrays for that many, and take() moves them into the mesh being fetched when they
+// are large enough, cut to the real sizes (no new fault or fill). The spare's host memory is held from start() to
+// take() beside the initial mesh's.
+class GpuHostArraysAhead {
+ public:
+  ~GpuHostArraysAhead() { drop(); }
+  void start(uint64_t vertices, uint64_t triangles) {
+    drop();
+    if (vertices > GDMR_NONE || triangles > GDMR_NONE) return;
+    try {
+      worker_ = std::thread([this, vertices, triangles] {
+        try {
+          gpu_size_mesh_arrays(spare_, static_cast<uint32_t>(vertices), static_cast<uint32_t>(triangles),
+                               gpu_transfer_threads());
+        } catch (const std::bad_alloc&) {
+          spare_ = Mesh();  // no host memory to spare: the fetch sizes its arrays itself
+        }
+      });
+    } catch (const std::system_error&) {
+      // no thread to be had: the fetch sizes its arrays itself
+    }
+  }
+  // Gives `out` the spare arrays cut to `nv` vertices and `nt` triangles, waiting for the sizing to finish; false
+  // (and `out` untouched) when none were started or they are too small.
+  bool take(Mesh& out, uint32_t nv, uint32_t nt) {
+    if (worker_.joinable()) worker_.join();
+    const bool fits = !spare_.tri_v.empty() && spare_.points.size() >= nv && spare_.tri_region.size() >= nt;
+    if (fits) {
+      const size_t n3 = 3 * size_t(nt);
+      auto move_in = [](auto& dst, auto& src, size_t n) {
+        dst.swap(src);
+        dst.resize(n);  // shrinking: nothing written
+      };
+      move_in(out.points, spare_.points, nv);
+      move_in(out.vert_kind, spare_.vert_kind, nv);
+      move_in(out.tri_v, spare_.tri_v, n3);
+      move_in(out.tri_n, spare_.tri_n, n3);
+      move_in(out.tri_seg, spare_.tri_seg, n3);
+      move_in(out.tri_region, spare_.tri_region, nt);
+    }
+    spare_ = Mesh();  // the initial mesh's arrays, swapped out of `out`, or the spare that did not fit
+    return fits;
+  }
+  void drop() {
+    if (worker_.joinable()) worker_.join();
+    spare_ = Mesh();
+  }
+
+ private:
+  std::thread worker_;
+  Mesh spare_;
+};
+
 inline uint64_t gpu_transfer_bytes(std::span<const GpuArrayTransfer> arrays) {
   uint64_t total = 0;
   for (const GpuArrayTransfer& a : arrays) total += a.bytes;
@@ -256,13 +312,18 @@ void gpu_upload_mesh(Mesh& mesh, Slots&& slots, Plain&& plain) {
   gpu_upload_arrays(slots(total), arrays, gpu_transfer_threads());
 }
 // The fetch also sizes the host arrays (on several threads) for `nv` vertices and `nt` triangles.
-// With `time`, as gpu_download_arrays, plus the sizing.
+// With `time`, as gpu_download_arrays, plus the sizing; with `ahead`, arrays sized ahead are used where they fit.
 template <class Slots, class Plain, class Timer = GpuNoTimer>
-void gpu_fetch_mesh(Mesh& out, uint32_t nv, uint32_t nt, Slots&& slots, Plain&& plain, Timer&& time = {}) {
+void gpu_fetch_mesh(Mesh& out, uint32_t nv, uint32_t nt, Slots&& slots, Plain&& plain, Timer&& time = {},
+                    GpuHostArraysAhead* ahead = nullptr) {
   const unsigned threads = gpu_transfer_threads();
   const auto t0 = std::chrono::steady_clock::now();
-  gpu_size_mesh_arrays(out, nv, nt, threads);
-  time("host: fetch, of which sizing the host arrays", t0);
+  if (ahead && ahead->take(out, nv, nt)) {
+    time("host: fetch, of which taking the arrays sized ahead", t0);
+  } else {
+    gpu_size_mesh_arrays(out, nv, nt, threads);
+    time("host: fetch, of which sizing the host arrays", t0);
+  }
   const std::vector<GpuArrayTransfer> arrays = gpu_mesh_arrays(out);
   const uint64_t total = gpu_transfer_bytes(arrays);
   if (total == 0 || total < gpu_staged_transfer_min_bytes()) {
