@@ -140,9 +140,13 @@ std::pair<char*, size_t> gpu_fresh_storage(std::vector<T>& v, size_t n) {
 // pieces: the kernel's page faults and zeroing, the bulk of the first touch, then run in parallel, and the zero
 // fill std::vector::resize must still do runs over mapped memory at memory speed. Where the kernel lacks
 // MADV_POPULATE_WRITE (Linux < 5.14) this does nothing and resize faults the pages in as before.
-inline void gpu_prefault(std::span<const std::pair<char*, size_t>> ranges, unsigned threads) {
+// `piece` bytes per call: each call holds the process's memory-map lock for reading while it faults, and a
+// mapping change (cudaMalloc, vkAllocateMemory) waits for the calls running.
+inline void gpu_prefault(std::span<const std::pair<char*, size_t>> ranges, unsigned threads,
+                         uintptr_t piece = uintptr_t(64) << 20) {
 #if defined(__linux__) && defined(MADV_POPULATE_WRITE)
-  constexpr uintptr_t kPage = 4096, kPiece = uintptr_t(64) << 20;
+  constexpr uintptr_t kPage = 4096;
+  const uintptr_t kPiece = std::max<uintptr_t>(piece, kPage);
   struct Piece {
     uintptr_t begin, end;
   };
@@ -158,17 +162,19 @@ inline void gpu_prefault(std::span<const std::pair<char*, size_t>> ranges, unsig
 #else
   (void)ranges;
   (void)threads;
+  (void)piece;
 #endif
 }
 
 // Sizes the fetch's host arrays for `nv` vertices and `nt` triangles: fresh storage for all six, its pages
 // faulted in on `threads` threads, then the six resizes (their zero fill) on six.
-inline void gpu_size_mesh_arrays(Mesh& out, uint32_t nv, uint32_t nt, unsigned threads) {
+inline void gpu_size_mesh_arrays(Mesh& out, uint32_t nv, uint32_t nt, unsigned threads,
+                                 uintptr_t prefault_piece = uintptr_t(64) << 20) {
   const size_t n3 = 3 * size_t(nt);
   const std::pair<char*, size_t> ranges[] = {
       gpu_fresh_storage(out.tri_v, n3),   gpu_fresh_storage(out.tri_n, n3),   gpu_fresh_storage(out.tri_seg, n3),
       gpu_fresh_storage(out.points, nv),  gpu_fresh_storage(out.tri_region, nt), gpu_fresh_storage(out.vert_kind, nv)};
-  gpu_prefault(ranges, threads);
+  gpu_prefault(ranges, threads, prefault_piece);
   gpu_parallel_for(6, threads, [&](size_t k) {
     switch (k) {
       case 0: out.tri_v.resize(n3); break;
@@ -196,8 +202,11 @@ class GpuHostArraysAhead {
     try {
       worker_ = std::thread([this, vertices, triangles] {
         try {
-          gpu_size_mesh_arrays(spare_, static_cast<uint32_t>(vertices), static_cast<uint32_t>(triangles),
-                               gpu_transfer_threads());
+          // Two threads and 2 MiB faults: the device's whole run is there for it, and the refinement's own
+          // allocations must not queue behind it for the memory-map lock (with 8 threads and 64 MiB pieces,
+          // CUDA's buffer growth at 109M took 0.80 s instead of 0.05, H100 run 11).
+          gpu_size_mesh_arrays(spare_, static_cast<uint32_t>(vertices), static_cast<uint32_t>(triangles), 2,
+                               uintptr_t(2) << 20);
         } catch (const std::bad_alloc&) {
           spare_ = Mesh();  // no host memory to spare: the fetch sizes its arrays itself
         }
