@@ -104,44 +104,6 @@ TEST(GpuTransfer, UploadThenDownloadRestoresEveryArray) {
     }
 }
 
-// Host arrays sized ahead (GpuHostArraysAhead, for an area-bounded run while the device refines): taken when they
-// fit, cut to the real sizes, and the download into them lands every byte; not taken (the mesh untouched) when the
-// run outgrew them or none were started.
-TEST(GpuTransfer, ArraysSizedAheadAreTakenWhenTheyFit) {
-  const uint32_t nv = 20011, nt = 40009;
-  Mesh src = sample_mesh(nv, nt);
-  std::vector<std::vector<uint8_t>> device(GDMR_NUM_BUFFERS);
-  for (const GpuArrayTransfer& a : gpu_mesh_arrays(src)) {
-    device[a.buffer].resize(a.bytes);
-    std::memcpy(device[a.buffer].data(), a.host, a.bytes);
-  }
-  GpuHostArraysAhead ahead;
-  ahead.start(nv + 1000, nt + 2000);
-  Mesh out = sample_mesh(7, 5);  // the initial mesh the fetch replaces
-  ASSERT_TRUE(ahead.take(out, nv, nt));
-  ASSERT_EQ(out.num_vertices(), nv);
-  ASSERT_EQ(out.num_triangles(), nt);
-  ASSERT_EQ(out.tri_v.size(), 3 * size_t(nt));
-  FakeStaging st(device, 4096, 3);
-  gpu_download_arrays(st, gpu_mesh_arrays(out), 2);
-  EXPECT_EQ(std::memcmp(out.points.data(), src.points.data(), src.points.size() * sizeof(Vec2)), 0);
-  EXPECT_TRUE(out.vert_kind == src.vert_kind);
-  EXPECT_TRUE(out.tri_v == src.tri_v);
-  EXPECT_TRUE(out.tri_n == src.tri_n);
-  EXPECT_TRUE(out.tri_seg == src.tri_seg);
-  EXPECT_TRUE(out.tri_region == src.tri_region);
-  EXPECT_FALSE(ahead.take(out, nv, nt)) << "taken twice";
-
-  GpuHostArraysAhead small;
-  small.start(100, 200);
-  Mesh kept = sample_mesh(7, 5);
-  EXPECT_FALSE(small.take(kept, nv, nt));
-  EXPECT_EQ(kept.num_vertices(), 7u);
-  EXPECT_EQ(kept.num_triangles(), 5u);
-  GpuHostArraysAhead none;
-  EXPECT_FALSE(none.take(kept, 1, 1));
-}
-
 TEST(GpuTransfer, EmptyMeshAndParallelMemcpy) {
   std::vector<std::vector<uint8_t>> device(GDMR_NUM_BUFFERS);
   FakeStaging st(device, 4096, 2);

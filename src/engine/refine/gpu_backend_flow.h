@@ -82,8 +82,7 @@ class GpuBackendFlow : public Api {
       const auto t0 = std::chrono::steady_clock::now();
       gpu_fetch_mesh(out, nv_, nt_, [&](uint64_t total) -> auto& { return host().staging(total); },
                      [&](const GpuArrayTransfer& a) { host().download_bytes(a.buffer, a.host, a.bytes); },
-                     [&](const char* name, std::chrono::steady_clock::time_point t) { host().host_time(name, t); },
-                     &ahead_);
+                     [&](const char* name, std::chrono::steady_clock::time_point t) { host().host_time(name, t); });
       host().host_time("host: fetch (host arrays + download)", t0);
     });
   }
@@ -184,7 +183,6 @@ class GpuBackendFlow : public Api {
   uint32_t nv_ = 0, nt_ = 0, ns_ = 0, epoch_ = 0, work_count_ = 0;
   bool claims_dirty_ = false;  // mis_claim / win_at hold marks the resident loop must clear first
   ResidentGrowth growth_;      // how fast the mesh grew in the resident loop's last batch
-  GpuHostArraysAhead ahead_;   // the fetch's host arrays, sized in the background for an area-bounded run
 
  private:
   Host& host() { return static_cast<Host&>(*this); }
@@ -211,14 +209,7 @@ class GpuBackendFlow : public Api {
     epoch_ = 0;
     claims_dirty_ = Host::kClaimsStartDirty;
     growth_ = ResidentGrowth{};
-    ahead_.drop();
-    if (const SizeEstimate e = estimate_refined_size(mesh, opt); e.area_bounded) {
-      growth_.expected_triangles = e.triangles;
-      // The host arrays of the fetch, sized while the device refines, for as much as the device reserves
-      // (gpu_resident_host.h reserve_resident) and a little more.
-      if (e.triangles >= resident_presize_min_triangles())
-        ahead_.start(uint64_t(0.53 * double(e.triangles)) + nv_ + 1024, uint64_t(1.05 * double(e.triangles)) + 1024);
-    }
+    if (const SizeEstimate e = estimate_refined_size(mesh, opt); e.area_bounded) growth_.expected_triangles = e.triangles;
     params_ = Params{};
     set_rule_params(params_, opt);
     params_.num_segments = ns_;

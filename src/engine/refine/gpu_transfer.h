@@ -140,13 +140,9 @@ std::pair<char*, size_t> gpu_fresh_storage(std::vector<T>& v, size_t n) {
 // pieces: the kernel's page faults and zeroing, the bulk of the first touch, then run in parallel, and the zero
 // fill std::vector::resize must still do runs over mapped memory at memory speed. Where the kernel lacks
 // MADV_POPULATE_WRITE (Linux < 5.14) this does nothing and resize faults the pages in as before.
-// `piece` bytes per call: each call holds the process's memory-map lock for reading while it faults, and a
-// mapping change (cudaMalloc, vkAllocateMemory) waits for the calls running.
-inline void gpu_prefault(std::span<const std::pair<char*, size_t>> ranges, unsigned threads,
-                         uintptr_t piece = uintptr_t(64) << 20) {
+inline void gpu_prefault(std::span<const std::pair<char*, size_t>> ranges, unsigned threads) {
 #if defined(__linux__) && defined(MADV_POPULATE_WRITE)
-  constexpr uintptr_t kPage = 4096;
-  const uintptr_t kPiece = std::max<uintptr_t>(piece, kPage);
+  constexpr uintptr_t kPage = 4096, kPiece = uintptr_t(64) << 20;
   struct Piece {
     uintptr_t begin, end;
   };
@@ -162,19 +158,17 @@ inline void gpu_prefault(std::span<const std::pair<char*, size_t>> ranges, unsig
 #else
   (void)ranges;
   (void)threads;
-  (void)piece;
 #endif
 }
 
 // Sizes the fetch's host arrays for `nv` vertices and `nt` triangles: fresh storage for all six, its pages
 // faulted in on `threads` threads, then the six resizes (their zero fill) on six.
-inline void gpu_size_mesh_arrays(Mesh& out, uint32_t nv, uint32_t nt, unsigned threads,
-                                 uintptr_t prefault_piece = uintptr_t(64) << 20) {
+inline void gpu_size_mesh_arrays(Mesh& out, uint32_t nv, uint32_t nt, unsigned threads) {
   const size_t n3 = 3 * size_t(nt);
   const std::pair<char*, size_t> ranges[] = {
       gpu_fresh_storage(out.tri_v, n3),   gpu_fresh_storage(out.tri_n, n3),   gpu_fresh_storage(out.tri_seg, n3),
       gpu_fresh_storage(out.points, nv),  gpu_fresh_storage(out.tri_region, nt), gpu_fresh_storage(out.vert_kind, nv)};
-  gpu_prefault(ranges, threads, prefault_piece);
+  gpu_prefault(ranges, threads);
   gpu_parallel_for(6, threads, [&](size_t k) {
     switch (k) {
       case 0: out.tri_v.resize(n3); break;
@@ -186,65 +180,6 @@ inline void gpu_size_mesh_arrays(Mesh& out, uint32_t nv, uint32_t nt, unsigned t
     }
   });
 }
-
-// The fetch's host arrays, sized ahead on a background thread while the device refines. Sizing fresh arrays (the
-// page faults, the kernel's zeroing, the zero fill) was 58% of the fetch at 109M triangles on an H100 (run 10),
-// and an area-bounded run's size is known to a few percent before it starts (refine/size_estimate.h): start()
-// sizes a spare set of the six arrays for that many, and take() moves them into the mesh being fetched when they
-// are large enough, cut to the real sizes (no new fault or fill). The spare's host memory is held from start() to
-// take() beside the initial mesh's.
-class GpuHostArraysAhead {
- public:
-  ~GpuHostArraysAhead() { drop(); }
-  void start(uint64_t vertices, uint64_t triangles) {
-    drop();
-    if (vertices > GDMR_NONE || triangles > GDMR_NONE) return;
-    try {
-      worker_ = std::thread([this, vertices, triangles] {
-        try {
-          // Two threads and 2 MiB faults: the device's whole run is there for it, and the refinement's own
-          // allocations must not queue behind it for the memory-map lock (with 8 threads and 64 MiB pieces,
-          // CUDA's buffer growth at 109M took 0.80 s instead of 0.05, H100 run 11).
-          gpu_size_mesh_arrays(spare_, static_cast<uint32_t>(vertices), static_cast<uint32_t>(triangles), 2,
-                               uintptr_t(2) << 20);
-        } catch (const std::bad_alloc&) {
-          spare_ = Mesh();  // no host memory to spare: the fetch sizes its arrays itself
-        }
-      });
-    } catch (const std::system_error&) {
-      // no thread to be had: the fetch sizes its arrays itself
-    }
-  }
-  // Gives `out` the spare arrays cut to `nv` vertices and `nt` triangles, waiting for the sizing to finish; false
-  // (and `out` untouched) when none were started or they are too small.
-  bool take(Mesh& out, uint32_t nv, uint32_t nt) {
-    if (worker_.joinable()) worker_.join();
-    const bool fits = !spare_.tri_v.empty() && spare_.points.size() >= nv && spare_.tri_region.size() >= nt;
-    if (fits) {
-      const size_t n3 = 3 * size_t(nt);
-      auto move_in = [](auto& dst, auto& src, size_t n) {
-        dst.swap(src);
-        dst.resize(n);  // shrinking: nothing written
-      };
-      move_in(out.points, spare_.points, nv);
-      move_in(out.vert_kind, spare_.vert_kind, nv);
-      move_in(out.tri_v, spare_.tri_v, n3);
-      move_in(out.tri_n, spare_.tri_n, n3);
-      move_in(out.tri_seg, spare_.tri_seg, n3);
-      move_in(out.tri_region, spare_.tri_region, nt);
-    }
-    spare_ = Mesh();  // the initial mesh's arrays, swapped out of `out`, or the spare that did not fit
-    return fits;
-  }
-  void drop() {
-    if (worker_.joinable()) worker_.join();
-    spare_ = Mesh();
-  }
-
- private:
-  std::thread worker_;
-  Mesh spare_;
-};
 
 inline uint64_t gpu_transfer_bytes(std::span<const GpuArrayTransfer> arrays) {
   uint64_t total = 0;
@@ -321,18 +256,13 @@ void gpu_upload_mesh(Mesh& mesh, Slots&& slots, Plain&& plain) {
   gpu_upload_arrays(slots(total), arrays, gpu_transfer_threads());
 }
 // The fetch also sizes the host arrays (on several threads) for `nv` vertices and `nt` triangles.
-// With `time`, as gpu_download_arrays, plus the sizing; with `ahead`, arrays sized ahead are used where they fit.
+// With `time`, as gpu_download_arrays, plus the sizing.
 template <class Slots, class Plain, class Timer = GpuNoTimer>
-void gpu_fetch_mesh(Mesh& out, uint32_t nv, uint32_t nt, Slots&& slots, Plain&& plain, Timer&& time = {},
-                    GpuHostArraysAhead* ahead = nullptr) {
+void gpu_fetch_mesh(Mesh& out, uint32_t nv, uint32_t nt, Slots&& slots, Plain&& plain, Timer&& time = {}) {
   const unsigned threads = gpu_transfer_threads();
   const auto t0 = std::chrono::steady_clock::now();
-  if (ahead && ahead->take(out, nv, nt)) {
-    time("host: fetch, of which taking the arrays sized ahead", t0);
-  } else {
-    gpu_size_mesh_arrays(out, nv, nt, threads);
-    time("host: fetch, of which sizing the host arrays", t0);
-  }
+  gpu_size_mesh_arrays(out, nv, nt, threads);
+  time("host: fetch, of which sizing the host arrays", t0);
   const std::vector<GpuArrayTransfer> arrays = gpu_mesh_arrays(out);
   const uint64_t total = gpu_transfer_bytes(arrays);
   if (total == 0 || total < gpu_staged_transfer_min_bytes()) {
