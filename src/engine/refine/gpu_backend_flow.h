@@ -2,13 +2,14 @@
 // it reads and what it downloads. The Vulkan and CUDA hosts (backends/vulkan/vk_backend.cpp,
 // backends/cuda/cuda_backend.cpp) derive from GpuBackendFlow<Host, Api, Params> and supply only the API calls:
 //
+//   api_name()                           "cuda" / "vulkan", for messages
 //   step(name, body)                     runs body, naming the pass in any API error
 //   create_buffers(mesh, opt)            the table buffers at their initial sizes (gpu_initial_count)
 //   staging(total) -> slots&             the staging slots for a mesh transfer of `total` bytes (gpu_transfer.h)
 //   upload_bytes(b, src, n), download_bytes(b, dst, n)   blocking copies into / out of table buffer b
 //   ensure(b, bytes, exact), shrink_scratch(b, bytes), buffer_bytes(b), max_dispatch_items()
 //   submit(const GpuSubmit&)             zero the counters (and the MIS claims when asked), run the named passes
-//   read_counters()                      waits for the passes, returns the COUNTERS buffer
+//   read_counters_impl()                 waits for the passes, returns the COUNTERS buffer
 //   swap_work_lists()                    WORK_IN and WORK_OUT trade places
 //   resident_batch(cap, init, n, loop)   records / queues n resident iterations from `init`, block back into loop
 //   host_time(name, t0)                  with --profile, host-side time listed beside the passes
