@@ -47,9 +47,6 @@
 
 #include "rules_math.h" /* stage 1, the double filters (orient2d_filter, incircle_filter), and their bounds */
 
-const double GDMR_EPS = GDMR_K_EPS; /* 2^-53 */
-const double GDMR_ORIENT_BOUND = GDMR_K_ORIENT_BOUND;
-const double GDMR_INCIRCLE_BOUND = GDMR_K_INCIRCLE_BOUND;
 const double GDMR_SPLITTER = 134217729.0LF; /* 2^27 + 1: splits a 53-bit significand into two 26-bit halves */
 
 #define GDMR_PRED_FILTER_FAILED 1u

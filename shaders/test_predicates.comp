@@ -36,8 +36,8 @@ layout(push_constant) uniform Push {
 void main() {
   const uint i = gl_GlobalInvocationID.x;
   if (i == 0u && uint64_t(pc.consts) != 0ul) {
-    pc.consts.c[0] = GDMR_ORIENT_BOUND;
-    pc.consts.c[1] = GDMR_INCIRCLE_BOUND;
+    pc.consts.c[0] = GDMR_K_ORIENT_BOUND;
+    pc.consts.c[1] = GDMR_K_INCIRCLE_BOUND;
   }
   if (i >= pc.count) return;
   const uint base = 4u * (pc.points_first + i);
