@@ -10,8 +10,8 @@
 namespace gdmr {
 
 struct TriangleSwitches {
-  bool pslg = false;                // -p
-  bool refine_mesh = false;         // -r
+  bool pslg = false;                // -p (the CLI implies it for a .poly input, as Triangle does)
+  bool refine_mesh = false;         // -r: refine an existing mesh (.node + .ele; -p: + .poly, -a: + .area)
   bool quality = false;             // -q
   double min_angle_deg = 20.7;      // -q<deg>
   double max_area = -1;             // -a<area>
@@ -29,10 +29,10 @@ struct TriangleSwitches {
   bool neighbours = false;          // -n
   bool check = false;               // -C
   bool no_boundary_markers = false; // -B
-  bool jettison = false;            // -j
-  bool no_iteration_numbers = false;  // -I
+  bool jettison = false;            // -j: unused vertices left out of the .node
+  bool no_iteration_numbers = false;  // -I: output named like the input (name.poly -> name.node, ...)
   bool ignore_holes = false;        // -O
-  bool second_order = false;        // -o2
+  bool second_order = false;        // -o2: six-node triangles
   bool help = false;                // -h -H -?
   // -X (exact arithmetic off in Triangle) and -i -F -l (its choice of algorithm) set nothing; the latter three
   // add a note. Notes are harmless oddities, printed as warnings.
