@@ -1,4 +1,4 @@
-// `--backend auto`'s size estimate (api/backend_select.h expected_refined_triangles): from the initial mesh and
+// `--backend auto`'s size estimate (refine/size_estimate.h estimate_refined_size): from the initial mesh and
 // the bounds, within a factor of the size refinement really reaches, so that auto takes the cpu backend for the
 // small meshes a GPU would only slow down and a GPU for the large ones.
 #include <gtest/gtest.h>
@@ -7,6 +7,7 @@
 
 #include "api/backend_select.h"
 #include "api/pipeline.h"
+#include "refine/size_estimate.h"
 
 namespace gdmr {
 namespace {
@@ -27,7 +28,7 @@ Sizes expected_and_refined(const std::string& asset, double angle, double area, 
   p.triangulate();
   p.build_sizing();
   Sizes s;
-  s.expected = expected_refined_triangles(p.mesh(), p.refine_options());
+  s.expected = estimate_refined_size(p.mesh(), p.refine_options()).triangles;
   p.start_refinement();
   p.run();
   s.refined = p.mesh().num_triangles();
@@ -63,7 +64,7 @@ TEST(BackendAuto, WithoutRefinementNothingIsExpectedBeyondTheInitialMesh) {
   p.read(MeshSource::from_file(kAssets + "/key.poly", false));
   p.triangulate();
   // No bound at all: every triangle counts as a quality-only one would (the estimate never asks for a GPU here).
-  EXPECT_LT(expected_refined_triangles(p.mesh(), p.refine_options()), kAutoGpuMinTriangles);
+  EXPECT_LT(estimate_refined_size(p.mesh(), p.refine_options()).triangles, kAutoGpuMinTriangles);
 }
 
 }  // namespace

@@ -1,12 +1,7 @@
 #include "api/backend_select.h"
 
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
-
-#include "core/geometry.h"
-#include "refine/size_estimate.h"
 
 #ifdef GDMR_HAVE_VULKAN
 #include "backends/vulkan/vk_backend.h"
@@ -100,10 +95,6 @@ bool has_hardware_vulkan_device() {
 }  // namespace
 
 bool auto_may_use_gpu() { return may_have_gpu(); }
-
-uint64_t expected_refined_triangles(const Mesh& initial, const RefineOptions& opt) {
-  return estimate_refined_size(initial, opt).triangles;
-}
 
 std::unique_ptr<Backend> make_backend(const BackendRequest& req, std::string& why_not) {
   why_not.clear();

@@ -25,9 +25,7 @@ const std::vector<std::string>& backend_names();
 // /dev/dri/renderD*, no /dev/nvidia<N>), decided without loading any driver.
 bool auto_may_use_gpu();
 
-// The refined mesh's size `auto` expects from the initial mesh and the bounds (refine/size_estimate.h).
-uint64_t expected_refined_triangles(const Mesh& initial, const RefineOptions& opt);
-// Below this many expected triangles `auto` takes the cpu backend: the GPU's start (driver, device, pipelines)
+// Below this many expected triangles (refine/size_estimate.h estimate_refined_size) `auto` takes the cpu backend: the GPU's start (driver, device, pipelines)
 // and per-iteration latency cost more than the serial run (docs/BENCHMARKS.md, "Where auto switches to the GPU";
 // measured on an H100, the CLI end to end: cpu faster at 101k triangles, the GPU at 420k).
 inline constexpr uint64_t kAutoGpuMinTriangles = 200000;

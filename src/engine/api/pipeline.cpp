@@ -8,6 +8,7 @@
 #include "io/poly_reader.h"
 #include "io/pslg_validate.h"
 #include "io/sizing_reader.h"
+#include "refine/size_estimate.h"
 #include "refine/sizing_field.h"
 
 namespace gdmr {
@@ -68,7 +69,7 @@ Pipeline::Pipeline(const MeshOptions& opt) : opt_(opt) {
 void Pipeline::resolve_backend() {
   if (!auto_deferred_) return;
   auto_deferred_ = false;
-  const uint64_t expected = opt_.refines() ? expected_refined_triangles(init_.mesh, ropt_) : 0;
+  const uint64_t expected = opt_.refines() ? estimate_refined_size(init_.mesh, ropt_).triangles : 0;
   std::string why_not;
   if (expected < kAutoGpuMinTriangles) {
     backend_ = make_cpu_backend();
