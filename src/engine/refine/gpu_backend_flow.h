@@ -67,7 +67,7 @@ class GpuBackendFlow : public Api {
       s.n = n;
       s.clear_mis_claims = true;
       host().submit(s);
-      const GpuCounters c = host().read_counters();
+      const GpuCounters c = read_counters();
       winners.resize(c.v[GDMR_CNT_MIS_WINNERS]);
       if (!winners.empty()) host().download_bytes(GDMR_BUF_WINNERS, winners.data(), 4 * winners.size());
       ClaimMis::order_winners(set, winners);
@@ -181,7 +181,7 @@ class GpuBackendFlow : public Api {
   }
 
   Params params_;  // the rules' numbers and flags, the same for every pass of a run
-  uint32_t nv_ = 0, nt_ = 0, ns_ = 0, epoch_ = 0, work_count_ = 0;
+  uint32_t nv_ = 0, nt_ = 0, epoch_ = 0, work_count_ = 0;
   bool claims_dirty_ = false;  // mis_claim / win_at hold marks the resident loop must clear first
   ResidentGrowth growth_;      // how fast the mesh grew in the resident loop's last batch
 
@@ -192,12 +192,12 @@ class GpuBackendFlow : public Api {
     check_gpu_coordinate_range(mesh, host().api_name());
     nv_ = mesh.num_vertices();
     nt_ = mesh.num_triangles();
-    ns_ = static_cast<uint32_t>(mesh.segments.size());
+    const uint32_t ns = static_cast<uint32_t>(mesh.segments.size());
     host().create_buffers(mesh, opt);
     gpu_upload_mesh(mesh, [&](uint64_t total) -> auto& { return host().staging(total); },
                     [&](const GpuArrayTransfer& a) { host().upload_bytes(a.buffer, a.host, a.bytes); });
-    if (ns_) {
-      host().upload_bytes(GDMR_BUF_SEGMENTS, mesh.segments.data(), sizeof(Segment) * ns_);
+    if (ns) {
+      host().upload_bytes(GDMR_BUF_SEGMENTS, mesh.segments.data(), sizeof(Segment) * ns);
       const std::vector<uint32_t> flags = small_angle_flags(mesh, opt.shell_angle_deg);
       host().upload_bytes(GDMR_BUF_SEG_FLAGS, flags.data(), 4 * flags.size());
     }
@@ -213,7 +213,7 @@ class GpuBackendFlow : public Api {
     if (const SizeEstimate e = estimate_refined_size(mesh, opt); e.area_bounded) growth_.expected_triangles = e.triangles;
     params_ = Params{};
     set_rule_params(params_, opt);
-    params_.num_segments = ns_;
+    params_.num_segments = ns;
   }
 
   // A classify pass (null: the census alone), re-run after growing the candidate pools when they overflowed; the

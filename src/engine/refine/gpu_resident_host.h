@@ -161,18 +161,20 @@ ResidentCapacity reserve_resident(B& b, uint32_t iterations, ResidentGrowth& gro
   // each a new block and a copy (Vulkan on an H100 spent 3.5 of its 6 s at 109M triangles in them, run 6) and the
   // old block held beside the new one (the peak). The estimate stays good to a few percent on such runs; when it is
   // short the device halts for more as before, and when the memory is not there it is dropped.
+  auto reserve_for = [&](double vertices, double triangles) {  // exactly, 1024 over, within the limits
+    b.reserve(static_cast<uint32_t>(std::min<double>(vertices + 1024, GDMR_NONE - 1)),
+              static_cast<uint32_t>(std::min<double>(triangles + 1024, double(limit))), true);
+  };
   if (growth.expected_triangles >= resident_presize_min_triangles() && growth.expected_triangles > nt) {
     const double e = double(growth.expected_triangles);
     try {
-      b.reserve(static_cast<uint32_t>(std::min<double>(std::max<double>(nv * f, 0.51 * e + nv) + 1024, GDMR_NONE - 1)),
-                static_cast<uint32_t>(std::min<double>(std::max<double>(nt * f, 1.02 * e) + 1024, double(limit))), true);
+      reserve_for(std::max<double>(nv * f, 0.51 * e + nv), std::max<double>(nt * f, 1.02 * e));
     } catch (const LimitError&) {
       growth.expected_triangles = 0;  // grow as the mesh does
     }
   }
   try {
-    b.reserve(static_cast<uint32_t>(std::min<double>(nv * f + 1024, GDMR_NONE - 1)),
-              static_cast<uint32_t>(std::min<double>(nt * f + 1024, double(limit))), true);
+    reserve_for(nv * f, nt * f);
   } catch (const LimitError&) {
     // Headroom is an optimisation: under a memory budget (--gpu-memory) or a full device, go on with what fits; the
     // device halts for what an iteration really needs, and only that ends the run at the limit.

@@ -11,7 +11,6 @@
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
-#include <map>
 #include <stdexcept>
 
 #include "backends/cuda/cuda_buffer.h"
@@ -225,22 +224,19 @@ class CudaBackend final : public GpuBackendFlow<CudaBackend, CudaBackendApi, Pas
     return static_cast<unsigned>(std::min<uint64_t>(want, uint64_t(prop_.multiProcessorCount) * 16));
   }
 
-  // The kernel of each pass name the shared flow and the resident plan use.
-  static Kernel kernel_of(const std::string& pass) {
-    static const std::map<std::string, Kernel> kernels = {
-        {"classify_segments", Kernel::kClassifySegments}, {"census", Kernel::kCensus},
-        {"classify_triangles", Kernel::kClassifyTriangles}, {"mis_claim", Kernel::kMisClaim},
-        {"mis_check", Kernel::kMisCheck}, {"scan_reduce", Kernel::kScanReduce}, {"scan_emit", Kernel::kScanEmit},
-        {"insert", Kernel::kInsert}, {"insert_link", Kernel::kInsertLink}, {"flip_mark", Kernel::kFlipMark},
-        {"flip_apply", Kernel::kFlipApply}, {"flip_link", Kernel::kFlipLink}};
-    return kernels.at(pass);
+  // The kernel of a pass name the shared flow and the resident plan use: kernels are named as the shaders
+  // (cuda::kernel_name), so the name table is that one, searched (no allocation on the launch path).
+  static Kernel kernel_of(const char* pass) {
+    for (int k = 0; k < static_cast<int>(Kernel::kCount); ++k)
+      if (std::strcmp(cuda::kernel_name(static_cast<Kernel>(k)), pass) == 0) return static_cast<Kernel>(k);
+    throw std::logic_error(std::string("cuda backend: no kernel for pass ") + pass);
   }
 
   // Launches a kernel (blocks == 0: one thread per args.p.n item), noting it for error messages and the profile.
   void launch_counted(Kernel k, const PassArgs& a, unsigned blocks, bool profiled) {
-    const std::string kernel = cuda::kernel_name(k);
+    const char* kernel = cuda::kernel_name(k);
     if (kernels_in_step_.find(kernel) == std::string::npos)
-      kernels_in_step_ += (kernels_in_step_.empty() ? "" : ", ") + kernel;
+      kernels_in_step_.append(kernels_in_step_.empty() ? "" : ", ").append(kernel);
     if (profiler_ && profiled) profiler_->begin(cuda::kernel_name(k));
     const cudaError_t err = blocks ? cuda::launch_grid(k, a, blocks) : cuda::launch(k, a);
     if (err != cudaSuccess) throw CudaError(std::string("launching ") + cuda::kernel_name(k), err);

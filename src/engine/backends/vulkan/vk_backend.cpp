@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstring>
 #include <map>
+#include <stdexcept>
+#include <string_view>
 
 #include "backends/vulkan/vk_buffer.h"
 #include "backends/vulkan/vk_buffer_set.h"
@@ -139,7 +141,7 @@ class VulkanBackend final : public GpuBackendFlow<VulkanBackend, VulkanBackendAp
       vkCmdFillBuffer(cmd, buf_[GDMR_BUF_COUNTERS].handle(), 0, 4 * GDMR_NUM_COUNTERS, 0);
       transfer_to_compute_barrier(cmd);  // also orders the claims' fill before the passes
       for (const char* pass : s.passes)
-        if (pass) dispatch(cmd, *pipelines_.at(pass), pass, p);
+        if (pass) dispatch(cmd, pipeline(pass), pass, p);
     });
   }
   GpuCounters read_counters_impl() {
@@ -153,8 +155,8 @@ class VulkanBackend final : public GpuBackendFlow<VulkanBackend, VulkanBackendAp
   void resident_batch(const ResidentCapacity& cap, const std::vector<uint32_t>& init, uint32_t n, uint32_t* loop) {
     // The host checks up front that the largest dispatch the device may ask for is allowed
     // (maxComputeWorkGroupCount; throws naming the pass when not).
-    pipelines_.at("classify_segments")->groups_for(cap.triangles);
-    pipelines_.at("flip_mark")->groups_for(cap.work);
+    pipeline("classify_segments").groups_for(cap.triangles);
+    pipeline("flip_mark").groups_for(cap.work);
     const VkDeviceSize loop_bytes = 4 * VkDeviceSize(GDMR_LOOP_WORDS(n));
     StagingBuffer& st = ctx_->staging();
     sync_table();
@@ -221,6 +223,11 @@ class VulkanBackend final : public GpuBackendFlow<VulkanBackend, VulkanBackendAp
     }
     log_.collect();
   }
+  ComputePipeline& pipeline(std::string_view name) {
+    const auto it = pipelines_.find(name);
+    if (it == pipelines_.end()) throw std::logic_error("vulkan backend: no pipeline for pass " + std::string(name));
+    return *it->second;
+  }
   void dispatch(VkCommandBuffer cmd, ComputePipeline& pipe, const char* name, const PassParams& p) {
     if (p.n == 0) return;
     log_.begin(cmd, name);
@@ -233,7 +240,7 @@ class VulkanBackend final : public GpuBackendFlow<VulkanBackend, VulkanBackendAp
   void record_resident_iteration(VkCommandBuffer cmd) {
     resident_launches(params(0), [&](const ResidentStep& s, const PassParams& q) {
       const bool plan = s.kind == ResidentStep::Kind::kPlan;
-      ComputePipeline& pipe = *pipelines_.at(plan ? "loop_plan" : s.pass);
+      ComputePipeline& pipe = pipeline(plan ? "loop_plan" : s.pass);
       if (!plan) log_.begin(cmd, s.pass);
       pipe.push(cmd, q);
       if (s.kind == ResidentStep::Kind::kPass)
@@ -248,7 +255,8 @@ class VulkanBackend final : public GpuBackendFlow<VulkanBackend, VulkanBackendAp
   VulkanBackendOptions opt_;
   std::unique_ptr<VkContext> owned_ctx_;
   VkContext* ctx_ = nullptr;
-  std::map<std::string, std::unique_ptr<ComputePipeline>> pipelines_;  // every pass, by shader name
+  // Every pass, by shader name (std::less<>: looked up by a const char* without making a string, per dispatch).
+  std::map<std::string, std::unique_ptr<ComputePipeline>, std::less<>> pipelines_;
   VkPassLog log_;  // the passes of the current submit (for error messages) and, with --profile, their times
   VkBufferSet buf_;  // the table buffers (GDMR_BUF_* order) and their growth
   std::unique_ptr<VkStagingSlots> slots_;  // the mesh transfers' staging slots
