@@ -14,9 +14,9 @@
 
 namespace gdmr::bench {
 
-template <class T>
-bool same_array(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+template <class A>
+bool same_array(const A& a, const A& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0);
 }
 
 // The same mesh, bit for bit: coordinates, vertex kinds, triangles, their neighbours and subsegment marks.

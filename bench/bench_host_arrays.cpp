@@ -1,7 +1,7 @@
 // The first step of a GPU backend's fetch on its own, no GPU needed: sizing the six host arrays of a mesh of
 // TRIANGLES triangles (TRIANGLES / 2 vertices), either the old way (six std::vector::resize one after another) or
 // with gpu_size_mesh_arrays (refine/gpu_host.h: fresh storage, huge pages asked for, pages faulted in on THREADS
-// threads, the resizes on six). Each repetition frees the mesh of the one before. docs/BENCHMARKS.md, issue 17.
+// threads, no zero fill). Each repetition frees the mesh of the one before. docs/BENCHMARKS.md, issue 17.
 //
 //   bench_host_arrays TRIANGLES old|new [THREADS] [REPETITIONS]
 #include <chrono>

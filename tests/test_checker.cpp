@@ -331,7 +331,7 @@ TEST(Checker, SmallInputAngleExemption) {
   link_neighbours(m);
   m.tri_seg = {0, 2, 1};
   Pslg p;
-  p.points = m.points;
+  p.points.assign(m.points.begin(), m.points.end());
   p.segments = m.segments;
   CheckOptions o;
   o.pslg = &p;

@@ -208,8 +208,8 @@ Outcome refine_asset(const std::string& backend, const std::string& name, double
   if (!check_angle) c.min_angle_deg = -1;
   o.check = check_mesh(init.mesh, c);
   o.triangles = init.mesh.num_triangles();
-  o.points = init.mesh.points;
-  o.tri_v = init.mesh.tri_v;
+  o.points.assign(init.mesh.points.begin(), init.mesh.points.end());
+  o.tri_v.assign(init.mesh.tri_v.begin(), init.mesh.tri_v.end());
   return o;
 }
 

@@ -105,7 +105,7 @@ const Outcome& reference(const std::string& key, const std::string& asset, const
 // "" when equal, else the first differing element (bitwise for the coordinates: -0 and 0 differ, as they would
 // in the files).
 template <class T>
-std::string first_difference(const char* what, const std::vector<T>& ref, const std::vector<T>& got) {
+std::string first_difference(const char* what, const MeshArray<T>& ref, const MeshArray<T>& got) {
   std::ostringstream s;
   if (ref.size() != got.size()) {
     s << what << ": " << got.size() << " elements, the reference has " << ref.size() << "; ";

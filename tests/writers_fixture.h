@@ -77,7 +77,7 @@ struct Square {
     in.holes = {{{5, 5}}};
     in.regions = {Region{{0.7, 0.2}, 3.5, 0.25}};
     in.has_segments_section = true;
-    m.points = in.points;
+    m.points.assign(in.points.begin(), in.points.end());
     m.vert_kind.assign(4, GDMR_VERT_INPUT);
     m.num_input_vertices = 4;
     m.segments = in.segments;
@@ -111,7 +111,7 @@ struct Grid {
     in.point_attrs = {{0}, {8}, {16}, {24}};
     in.segments = {{0, 1, 21}, {1, 2, 22}, {2, 3, 23}, {3, 0, 24}};
     in.has_segments_section = true;
-    m.points = in.points;
+    m.points.assign(in.points.begin(), in.points.end());
     m.vert_kind.assign(4, GDMR_VERT_INPUT);
     m.num_input_vertices = 4;
     m.segments = in.segments;

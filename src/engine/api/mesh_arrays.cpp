@@ -38,7 +38,7 @@ MeshArrays mesh_arrays(const Mesh& m, const Pslg* input, const Mesh* initial) {
     a.vertices[2 * v] = m.points[v].x;
     a.vertices[2 * v + 1] = m.points[v].y;
   }
-  a.triangles = m.tri_v;
+  a.triangles.assign(m.tri_v.begin(), m.tri_v.end());
   a.neighbours.resize(3 * size_t(nt));
   a.triangle_attributes.resize(nt);
   for (uint32_t t = 0; t < nt; ++t) {

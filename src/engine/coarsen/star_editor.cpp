@@ -145,7 +145,7 @@ bool StarEditor::remove_vertex(uint32_t v) {
   }
   // Ears whose circumcircle holds no other link vertex: the Delaunay triangulation of the link (the link of a
   // vertex of a Delaunay triangulation is made of Delaunay edges of the remaining points, so it has such ears).
-  const std::vector<Vec2>& P = mesh_.points;
+  const auto& P = mesh_.points;
   tris_.clear();
   std::vector<uint32_t>& left = cavity_;  // scratch: the polygon still to triangulate
   left.assign(poly_.begin(), poly_.end());
@@ -184,7 +184,7 @@ void StarEditor::place_vertex(uint32_t v, Vec2 p) {
 }
 
 bool StarEditor::insert_vertex(uint32_t v, uint32_t t, bool conforming) {
-  const std::vector<Vec2>& P = mesh_.points;
+  const auto& P = mesh_.points;
   const Vec2 p = P[v];
   if (!alive_triangle(t)) return false;
   for (int i = 0; i < 3; ++i)

@@ -12,15 +12,15 @@ uint32_t Mesh::add_triangle(uint32_t a, uint32_t b, uint32_t c, uint32_t region)
 }
 
 void Mesh::resize_triangles(size_t n) {
-  tri_v.resize(3 * n);
-  tri_n.resize(3 * n);
-  tri_seg.resize(3 * n);
-  tri_region.resize(n);
+  tri_v.resize(3 * n, 0);
+  tri_n.resize(3 * n, 0);
+  tri_seg.resize(3 * n, 0);
+  tri_region.resize(n, 0);
 }
 
 void Mesh::resize_vertices(size_t n) {
-  points.resize(n);
-  vert_kind.resize(n);
+  points.resize(n, Vec2{});
+  vert_kind.resize(n, 0);
 }
 
 void Mesh::reserve_triangles(size_t n) {

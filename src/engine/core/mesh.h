@@ -4,19 +4,20 @@
 #include <vector>
 
 #include "layout.h"
+#include "no_init_allocator.h"
 #include "pslg.h"
 
 namespace gdmr {
 
 struct Mesh {
   // --- per vertex -------------------------------------------------------------------------------------------
-  std::vector<Vec2> points;          // double2, as the GPU's points buffer
-  std::vector<uint32_t> vert_kind;   // GDMR_VERT_INPUT / GDMR_VERT_FREE / segment id
+  MeshArray<Vec2> points;          // double2, as the GPU's points buffer
+  MeshArray<uint32_t> vert_kind;   // GDMR_VERT_INPUT / GDMR_VERT_FREE / segment id
   // --- per triangle (3 entries each for tri_v, tri_n, tri_seg) -----------------------------------------------
-  std::vector<uint32_t> tri_v;
-  std::vector<uint32_t> tri_n;
-  std::vector<uint32_t> tri_seg;
-  std::vector<uint32_t> tri_region;
+  MeshArray<uint32_t> tri_v;
+  MeshArray<uint32_t> tri_n;
+  MeshArray<uint32_t> tri_seg;
+  MeshArray<uint32_t> tri_region;
   // --- constant input tables --------------------------------------------------------------------------------
   std::vector<Segment> segments;     // input segments (endpoints are input vertex ids)
   std::vector<Region> regions;       // region table indexed by tri_region

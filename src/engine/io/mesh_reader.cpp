@@ -82,7 +82,7 @@ Mesh triangle_mesh(std::vector<Vec2> points, const std::vector<uint32_t>& corner
                    const std::string& name) {
   Mesh m;
   const size_t nv = points.size(), nt = corners.size() / 3;
-  m.points = std::move(points);
+  m.points.assign(points.begin(), points.end());
   m.vert_kind.assign(nv, GDMR_VERT_FREE);
   m.num_input_vertices = static_cast<uint32_t>(nv);
   m.reserve_triangles(nt);

@@ -74,8 +74,12 @@ inline uint64_t gpu_staging_slot_bytes(uint64_t total) {
   return std::clamp<uint64_t>((total / 8 + mib - 1) & ~(mib - 1), 4 * mib, 64 * mib);
 }
 
-// Host threads for the copies (memory bandwidth saturates well before every core of a big host).
-inline unsigned gpu_transfer_threads() { return std::clamp(std::thread::hardware_concurrency(), 1u, 8u); }
+// Host threads for the copies and the first touch (memory bandwidth saturates well before every core of a big
+// host). GDMR_TRANSFER_THREADS sets it, for the benchmarks that look for the best count.
+inline unsigned gpu_transfer_threads() {
+  if (const char* e = std::getenv("GDMR_TRANSFER_THREADS"); e && *e) return std::clamp(std::atoi(e), 1, 64);
+  return std::clamp(std::thread::hardware_concurrency(), 1u, 8u);
+}
 
 // Calls f(i) for every i in [0, n), on up to `threads` threads (the calling one among them); rethrows the first
 // exception once all have stopped.
@@ -122,9 +126,9 @@ inline void gpu_parallel_memcpy(void* dst, const void* src, size_t bytes, unsign
 // Fresh storage for `n` elements of `v`, its old contents dropped (the download overwrites all of it), with
 // transparent huge pages asked for where the kernel offers them (one 2 MiB fault instead of 512 small ones).
 // Returns the storage's byte range for gpu_prefault.
-template <class T>
-std::pair<char*, size_t> gpu_fresh_storage(std::vector<T>& v, size_t n) {
-  std::vector<T>().swap(v);
+template <class T, class A>
+std::pair<char*, size_t> gpu_fresh_storage(std::vector<T, A>& v, size_t n) {
+  std::vector<T, A>().swap(v);
   v.reserve(n);
   char* p = reinterpret_cast<char*>(v.data());
 #ifdef __linux__
@@ -137,9 +141,9 @@ std::pair<char*, size_t> gpu_fresh_storage(std::vector<T>& v, size_t n) {
 }
 
 // Faults in the pages of [p, p + bytes) (allocated, not yet touched) from up to `threads` threads, in 64 MiB
-// pieces: the kernel's page faults and zeroing, the bulk of the first touch, then run in parallel, and the zero
-// fill std::vector::resize must still do runs over mapped memory at memory speed. Where the kernel lacks
-// MADV_POPULATE_WRITE (Linux < 5.14) this does nothing and resize faults the pages in as before.
+// pieces: the kernel's page faults and zeroing, all of the first touch, then run in parallel, ahead of the
+// copies. Where the kernel lacks MADV_POPULATE_WRITE (Linux < 5.14) this does nothing and the copies out of the
+// slots (on as many threads) fault the pages in.
 inline void gpu_prefault(std::span<const std::pair<char*, size_t>> ranges, unsigned threads) {
 #if defined(__linux__) && defined(MADV_POPULATE_WRITE)
   constexpr uintptr_t kPage = 4096, kPiece = uintptr_t(64) << 20;
@@ -162,23 +166,20 @@ inline void gpu_prefault(std::span<const std::pair<char*, size_t>> ranges, unsig
 }
 
 // Sizes the fetch's host arrays for `nv` vertices and `nt` triangles: fresh storage for all six, its pages
-// faulted in on `threads` threads, then the six resizes (their zero fill) on six.
+// faulted in on `threads` threads. The resizes then only set the sizes: the mesh arrays' allocator leaves the
+// elements uninitialised (core/no_init_allocator.h), since the download overwrites all of them.
 inline void gpu_size_mesh_arrays(Mesh& out, uint32_t nv, uint32_t nt, unsigned threads) {
   const size_t n3 = 3 * size_t(nt);
   const std::pair<char*, size_t> ranges[] = {
       gpu_fresh_storage(out.tri_v, n3),   gpu_fresh_storage(out.tri_n, n3),   gpu_fresh_storage(out.tri_seg, n3),
       gpu_fresh_storage(out.points, nv),  gpu_fresh_storage(out.tri_region, nt), gpu_fresh_storage(out.vert_kind, nv)};
   gpu_prefault(ranges, threads);
-  gpu_parallel_for(6, threads, [&](size_t k) {
-    switch (k) {
-      case 0: out.tri_v.resize(n3); break;
-      case 1: out.tri_n.resize(n3); break;
-      case 2: out.tri_seg.resize(n3); break;
-      case 3: out.points.resize(nv); break;
-      case 4: out.tri_region.resize(nt); break;
-      case 5: out.vert_kind.resize(nv); break;
-    }
-  });
+  out.tri_v.resize(n3);
+  out.tri_n.resize(n3);
+  out.tri_seg.resize(n3);
+  out.points.resize(nv);
+  out.tri_region.resize(nt);
+  out.vert_kind.resize(nv);
 }
 
 inline uint64_t gpu_transfer_bytes(std::span<const GpuArrayTransfer> arrays) {

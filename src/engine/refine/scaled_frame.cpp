@@ -7,7 +7,7 @@
 
 namespace gdmr {
 
-ScaledFrame ScaledFrame::for_points(const std::vector<Vec2>& points) {
+ScaledFrame ScaledFrame::for_points(std::span<const Vec2> points) {
   double largest = 0;
   for (const Vec2& p : points) largest = std::max({largest, std::fabs(p.x), std::fabs(p.y)});
   if (largest == 0 || !std::isfinite(largest)) return {};

@@ -16,6 +16,7 @@
 // for inputs outside the window (and only for them). The checker's options (its expected area too) are scaled the
 // same way in check/scaled_check.cpp, which refine/ does not see.
 #pragma once
+#include <span>
 #include <vector>
 
 #include "../core/mesh.h"
@@ -31,7 +32,7 @@ class ScaledFrame {
 
   ScaledFrame() = default;  // the identity
   // The frame for these points: the identity unless their largest |coordinate| is outside the window (or all 0).
-  static ScaledFrame for_points(const std::vector<Vec2>& points);
+  static ScaledFrame for_points(std::span<const Vec2> points);
   static ScaledFrame with_exponent(int e) { return ScaledFrame(e); }
 
   int exponent() const { return e_; }

@@ -238,12 +238,12 @@ ExistingMesh prepare_existing_mesh(ExistingMeshParts parts) {
     if (const uint32_t tw = m.twin(e); tw != GDMR_NONE) m.tri_seg[3 * GDMR_EDGE_TRI(tw) + GDMR_EDGE_IDX(tw)] = s;
   }
   m.segments = joined.segments;
-  m.vert_kind = std::move(joined.vert_kind);
+  m.vert_kind.assign(joined.vert_kind.begin(), joined.vert_kind.end());
 
   Pslg& p = out.pslg;
   p.source = parts.node;
   p.first_index = info.first_index;
-  p.points = m.points;
+  p.points.assign(m.points.begin(), m.points.end());
   p.point_markers = std::move(parts.info.point_markers);
   p.num_point_attrs = info.num_point_attrs;
   if (p.num_point_attrs > 0) p.point_attrs = std::move(parts.info.point_attrs);

@@ -40,7 +40,7 @@ struct AreaRegionTables {
   std::vector<Region> attribute_regions; // one per distinct .ele attribute (empty: the .ele has none)
   std::vector<uint32_t> attribute_of;    // per refinement region: its attribute region, or GDMR_NONE
   std::vector<Region> saved_regions;     // the refinement's tables while the attribute ones are shown
-  std::vector<uint32_t> saved_tri_region;
+  MeshArray<uint32_t> saved_tri_region;
 };
 void show_attribute_regions(Mesh& m, AreaRegionTables& t);
 void restore_area_regions(Mesh& m, AreaRegionTables& t);

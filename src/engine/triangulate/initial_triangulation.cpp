@@ -131,7 +131,7 @@ std::vector<uint32_t> drop_stray(const std::vector<char>& stray, const Pslg& psl
 InitialTriangulation triangulate(const Pslg& pslg, const TriangulateOptions& opt) {
   InitialTriangulation out;
   Mesh& mesh = out.mesh;
-  mesh.points = pslg.points;
+  mesh.points.assign(pslg.points.begin(), pslg.points.end());
   mesh.num_input_vertices = static_cast<uint32_t>(pslg.points.size());
   mesh.vert_kind.assign(pslg.points.size(), GDMR_VERT_INPUT);
   mesh.segments = pslg.segments;

@@ -30,7 +30,7 @@ double deviation(Vec2 p, Vec2 a, Vec2 b) {
 
 class Joiner {
  public:
-  Joiner(const std::vector<Vec2>& points, const std::vector<Subsegment>& subs) : p_(points), subs_(subs) {
+  Joiner(std::span<const Vec2> points, const std::vector<Subsegment>& subs) : p_(points), subs_(subs) {
     const size_t nv = points.size();
     start_.assign(nv + 1, 0);
     for (const Subsegment& s : subs) {
@@ -129,7 +129,7 @@ class Joiner {
     }
   }
 
-  const std::vector<Vec2>& p_;
+  std::span<const Vec2> p_;
   const std::vector<Subsegment>& subs_;
   std::vector<uint32_t> start_, inc_;
   JoinedSegments out_;
@@ -137,7 +137,7 @@ class Joiner {
 
 }  // namespace
 
-JoinedSegments join_subsegments(const std::vector<Vec2>& points, const std::vector<Subsegment>& subs) {
+JoinedSegments join_subsegments(std::span<const Vec2> points, const std::vector<Subsegment>& subs) {
   return Joiner(points, subs).run();
 }
 

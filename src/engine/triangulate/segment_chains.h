@@ -4,6 +4,7 @@
 // ends (input vertices) and which are Steiner points on a segment, so the chains are recovered here.
 #pragma once
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "../core/pslg.h"
@@ -29,6 +30,6 @@ struct JoinedSegments {
 // joined segment passes its "lies on" test). A chain whose vertices drift off the line between its ends (a
 // gently curving polyline) is cut at the vertex farthest off, again until every piece is straight; a closed
 // loop of such vertices is cut at its first vertex and its farthest one.
-JoinedSegments join_subsegments(const std::vector<Vec2>& points, const std::vector<Subsegment>& subs);
+JoinedSegments join_subsegments(std::span<const Vec2> points, const std::vector<Subsegment>& subs);
 
 }  // namespace gdmr

@@ -79,8 +79,8 @@ class VkBufferBox {
   void upload(std::span<const T> data, VkDeviceSize offset = 0) {
     upload_bytes(data.data(), data.size_bytes(), offset);
   }
-  template <class T>
-  void upload(const std::vector<T>& data, VkDeviceSize offset = 0) {
+  template <class T, class A>
+  void upload(const std::vector<T, A>& data, VkDeviceSize offset = 0) {
     upload(std::span<const T>(data), offset);
   }
   template <class T>
