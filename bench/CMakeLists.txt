@@ -2,6 +2,7 @@
 #   bench_vs_cgal      gdmr's serial reference vs CGAL's Delaunay_mesher_2 on one input and bound
 #   bench_paper_table  the paper's Tables 1 and 2 (six domains, concentric shells off/on, any backend)
 #   bench_host_arrays  the GPU fetch's host-side first step (sizing the mesh arrays), old against new
+#   bench_vk_memory    Vulkan device memory alone: buffer creation / freeing per size, passes below / above 4 GiB
 add_library(gdmr_bench_cgal STATIC cgal_mesher.cpp)
 target_link_libraries(gdmr_bench_cgal PUBLIC gdmr_engine CGAL::CGAL)
 target_include_directories(gdmr_bench_cgal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -32,6 +33,12 @@ endif()
 # bench_host_arrays: the fetch's host-side first step (sizing the mesh arrays), old and new (issue 17).
 add_executable(bench_host_arrays bench_host_arrays.cpp)
 target_link_libraries(bench_host_arrays PRIVATE gdmr_engine)
+
+# bench_vk_memory: Vulkan allocation cost and memory access through big buffers (issue 17).
+if(TARGET gdmr_vulkan)
+  add_executable(bench_vk_memory bench_vk_memory.cpp)
+  target_link_libraries(bench_vk_memory PRIVATE gdmr_vulkan)
+endif()
 
 # bench_backends: cpu / vulkan / cuda / CGAL side by side on one input (the GPU backends when they are built).
 add_executable(bench_backends bench_backends.cpp)

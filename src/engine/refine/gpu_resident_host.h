@@ -198,21 +198,25 @@ ResidentCapacity reserve_resident(B& b, uint32_t iterations, ResidentGrowth& gro
   b.ensure(GDMR_BUF_SCAN, 8 * gpu_scan_tiles(cap.triangles));
   // Candidate pools and winner records for what the batch is expected to classify: the latest iteration's
   // candidates and winners (or more, where a halt asked for more) grown as the mesh is expected to grow (f), with a
-  // quarter more, at most one per triangle; before the first batch, a third of the triangles. Pools far larger
-  // are shrunk (scratch: nothing is copied): the poor triangles fall to a few percent of the mesh over the last
-  // batches, and a pool sized for the busiest iteration would be most of the peak. A classify or a set that needs
-  // more halts the batch, which runs again after they grow.
+  // quarter more, at most one per triangle; before the first batch, a third of the triangles the batch is expected
+  // to reach (not of the arrays' capacity: presized arrays hold the whole run's mesh, and pools for a third of it
+  // would sit beside them, to be shrunk after one batch). Pools far larger are shrunk (scratch: nothing is
+  // copied): the poor triangles fall to a few percent of the mesh over the last batches, and a pool sized for the
+  // busiest iteration would be most of the peak. A classify or a set that needs more halts the batch, which runs
+  // again after they grow.
   auto expect = [&](uint64_t last) {
-    if (last == UINT64_MAX) return cap.triangles / 3 + 1;
+    if (last == UINT64_MAX) return std::min<uint64_t>(cap.triangles, static_cast<uint64_t>(double(nt) * f)) / 3 + 1;
     return std::max(last, std::min<uint64_t>(cap.triangles, static_cast<uint64_t>(1.25 * double(last) * f) + 4096));
   };
   const uint64_t pool = expect(growth.candidates), wins = std::min(pool, expect(growth.winners));
   const uint64_t fp = static_cast<uint64_t>(double(pool) * growth.footprint_per_candidate);
   // (Keeping the pools at their largest when the arrays are presized saved Vulkan 0.6 s of 3.9 at 109M triangles
   // on an H100 but raised the peak to 196-201 B/triangle, past the 200 of issue 17: run 8, docs/BENCHMARKS.md.)
-  b.shrink_scratch(GDMR_BUF_CANDS, 56 * pool);
-  b.shrink_scratch(GDMR_BUF_FOOTPRINT, 4 * fp);
-  b.shrink_scratch(GDMR_BUF_WINNERS, 16 * wins);
+  if (growth.candidates != UINT64_MAX) {  // before an iteration has completed, pools are only what halts grew
+    b.shrink_scratch(GDMR_BUF_CANDS, 56 * pool);
+    b.shrink_scratch(GDMR_BUF_FOOTPRINT, 4 * fp);
+    b.shrink_scratch(GDMR_BUF_WINNERS, 16 * wins);
+  }
   try {
     b.ensure(GDMR_BUF_CANDS, 56 * pool, true);
     b.ensure(GDMR_BUF_FOOTPRINT, 4 * fp, true);

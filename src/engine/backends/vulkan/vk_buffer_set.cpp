@@ -20,10 +20,12 @@ VkBufferBox VkBufferSet::allocate(VkDeviceSize bytes, const std::string& name) {
   const auto t0 = std::chrono::steady_clock::now();
   VkBufferBox block(*ctx_, bytes, name);
   time("host: growth, of which allocating", t0);
+  if (std::getenv("GDMR_TRACE_GROWTH")) std::fprintf(stderr, "alloc %s %.1f MiB\n", name.c_str(), bytes / 1048576.0);
   return block;
 }
 void VkBufferSet::release(VkBufferBox& block) {
   const auto t0 = std::chrono::steady_clock::now();
+  if (std::getenv("GDMR_TRACE_GROWTH")) std::fprintf(stderr, "free %s %.1f MiB\n", block.name().c_str(), block.size() / 1048576.0);
   block = VkBufferBox();
   time("host: growth, of which freeing", t0);
 }

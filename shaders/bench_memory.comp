@@ -1,0 +1,38 @@
+/* Harness for bench/bench_vk_memory.cpp: one pass over `count` uints of a buffer, to time memory access through
+ * a buffer reference below and above 4 GiB (issue 17: the refinement passes ran 10-30x slower on NVIDIA once a
+ * mesh buffer passed 4 GiB, docs/BENCHMARKS.md).
+ *   mode bit 0 clear (stream): dst[first + i] = src[first + i] + 1
+ *   mode bit 0 set (gather):   dst[first + i] = src[first + hash(i) % count], as the mesh passes read neighbours
+ *   mode bit 1 clear: the element's address computed in 64 bits; set: a 32-bit element index into the array, as
+ *   the mesh passes index theirs (first + i must then stay below 2^32)
+ * `first` places the range anywhere in the buffer.
+ */
+#version 450
+#extension GL_EXT_buffer_reference : require
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+
+layout(local_size_x = 256) in;
+
+layout(buffer_reference, std430, buffer_reference_align = 4) buffer Words { uint w[]; };
+
+layout(push_constant) uniform Push {
+  Words src;
+  Words dst;
+  uint64_t first;
+  uint count;
+  uint mode;
+} pc;
+
+void main() {
+  const uint i = gl_GlobalInvocationID.x + gl_GlobalInvocationID.y * gl_NumWorkGroups.x * gl_WorkGroupSize.x;
+  if (i >= pc.count) return;
+  const uint j = (pc.mode & 1u) == 0u ? i : uint((uint64_t(i) * 2654435761ul) % uint64_t(pc.count));
+  if ((pc.mode & 2u) != 0u) {
+    const uint f = uint(pc.first);
+    pc.dst.w[f + i] = pc.src.w[f + j] + 1u;
+  } else {
+    Words s = Words(uint64_t(pc.src) + 4ul * (pc.first + uint64_t(j)));
+    Words d = Words(uint64_t(pc.dst) + 4ul * (pc.first + uint64_t(i)));
+    d.w[0] = s.w[0] + 1u;
+  }
+}
