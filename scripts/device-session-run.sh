@@ -13,7 +13,8 @@
 # Knobs: T_TESTS (seconds for step 1, 0 skips it), TESTS_ONLY=1, SKIP_BASE=1, SKIP_PAPER=1, SKIP_VS_TRIANGLE=1,
 # SKIP_BASE_110=1 (no baseline at 110M), VS_FIRST=1 (step 6 right after step 2, for a call with little device time left), SCALE_ONLY=1 (only the
 # GDMR_LARGEST_AREA run, in GDMR_LARGEST_SECONDS, on LARGEST_BACKENDS: the largest mesh a card holds),
-# REPEAT_16M=1 (the 1M/16M pair twice, for the spread).
+# REPEAT_16M=1 (the 1M/16M pair twice, for the spread), VK_MEMORY=0 (skips bench_vk_memory), VK_VARIANTS_110 (see
+# below).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out="${OUT:-out/device}"
@@ -25,6 +26,15 @@ if [ "${T_TESTS:-150}" != 0 ]; then
   echo "gdmr_tests exit $?"; grep -E "^\[  FAILED|PASSED|SKIPPED \]|tests ran" "$out/gpu_tests.log" | tail -25
 fi
 [ "${TESTS_ONLY:-0}" = 1 ] && exit 0
+if [ "${VK_MEMORY:-1}" = 1 ] && [ -x ./.devbin/bench_vk_memory ]; then
+  # Vulkan allocation cost and passes through buffers below / above 4 GiB, per allocation variant (issue 17).
+  for variant in "" dedicated storage dedicated,storage; do
+    echo "== bench_vk_memory '$variant' $(date -u +%T)"
+    GDMR_VK_ALLOCATION=$variant timeout 60 ./.devbin/bench_vk_memory 6 >> "$out/vk_memory.txt" 2>&1
+    echo "exit $?"
+  done
+  grep -E "allocate|GiB, .*(stream|gather)" "$out/vk_memory.txt" | grep -E "allocate (1|6)|6.00 GiB, .*at (0|5)" | head -40
+fi
 common=(--mis device --batch 8 --check-distinct --cgal-max-triangles 0 --cpu-max-triangles 0)
 bench() {  # bench NAME BUILD SECONDS AREA...   (BENCH_BACKENDS: cuda,vulkan unless set)
   local name=$1 build=$2 secs=$3 bin=./.devbin/bench_backends
@@ -83,6 +93,10 @@ if [ "${SKIP_PAPER:-0}" != 1 ]; then
 fi
 bench lake110 new 100 0.00115
 [ "${SKIP_BASE:-0}" = 1 ] || [ "${SKIP_BASE_110:-0}" = 1 ] || bench lake110 base 100 0.00115
+# VK_VARIANTS_110="dedicated storage": Vulkan at 110M once per GDMR_VK_ALLOCATION variant, growth traced.
+for variant in ${VK_VARIANTS_110:-}; do
+  GDMR_VK_ALLOCATION=$variant GDMR_TRACE_GROWTH=1 BENCH_BACKENDS=vulkan bench "lake110_vk_$variant" new 60 0.00115
+done
 bench lake64 new 70 0.00197
 bench lake256 new 120 0.000493
 [ -n "${GDMR_LARGEST_AREA:-}" ] && BENCH_BACKENDS="${LARGEST_BACKENDS:-cuda,vulkan}" bench lake_largest new "${GDMR_LARGEST_SECONDS:-150}" "$GDMR_LARGEST_AREA"

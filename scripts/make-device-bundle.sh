@@ -13,7 +13,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 dest="${1:-.devbin}"
 rm -rf "$dest" && mkdir -p "$dest/lib"
-for bin in tests/gdmr_tests src/cli/gdmr bench/bench_backends bench/bench_paper_table; do
+for bin in tests/gdmr_tests src/cli/gdmr bench/bench_backends bench/bench_paper_table bench/bench_vk_memory; do
   if [ -f "build/$bin" ]; then cp "build/$bin" "$dest/" && strip "$dest/$(basename "$bin")"; else echo "not built: build/$bin"; fi
 done
 for lib in libgmp.so.10 libmpfr.so.6; do cp -L "/lib/x86_64-linux-gnu/$lib" "$dest/lib/"; done

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "backends/vulkan/vk_context.h"
@@ -9,6 +10,14 @@
 
 namespace gdmr {
 namespace {
+// GDMR_TRACE_GROWTH=1: one line on stderr per block allocated or freed, for the scale runs' diagnostics.
+bool trace_growth() {
+  static const bool on = [] {
+    const char* e = std::getenv("GDMR_TRACE_GROWTH");
+    return e && *e && *e != '0';
+  }();
+  return on;
+}
 std::string mib(uint64_t bytes) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f", bytes / 1048576.0);
@@ -20,12 +29,12 @@ VkBufferBox VkBufferSet::allocate(VkDeviceSize bytes, const std::string& name) {
   const auto t0 = std::chrono::steady_clock::now();
   VkBufferBox block(*ctx_, bytes, name);
   time("host: growth, of which allocating", t0);
-  if (std::getenv("GDMR_TRACE_GROWTH")) std::fprintf(stderr, "alloc %s %.1f MiB\n", name.c_str(), bytes / 1048576.0);
+  if (trace_growth()) std::fprintf(stderr, "alloc %s %.1f MiB\n", name.c_str(), bytes / 1048576.0);
   return block;
 }
 void VkBufferSet::release(VkBufferBox& block) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (std::getenv("GDMR_TRACE_GROWTH")) std::fprintf(stderr, "free %s %.1f MiB\n", block.name().c_str(), block.size() / 1048576.0);
+  if (trace_growth()) std::fprintf(stderr, "free %s %.1f MiB\n", block.name().c_str(), block.size() / 1048576.0);
   block = VkBufferBox();
   time("host: growth, of which freeing", t0);
 }
