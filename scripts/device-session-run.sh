@@ -14,7 +14,7 @@
 # SKIP_BASE_110=1 (no baseline at 110M), VS_FIRST=1 (step 6 right after step 2, for a call with little device time left), SCALE_ONLY=1 (only the
 # GDMR_LARGEST_AREA run, in GDMR_LARGEST_SECONDS, on LARGEST_BACKENDS: the largest mesh a card holds),
 # REPEAT_16M=1 (the 1M/16M pair twice, for the spread), VK_MEMORY=0 (skips bench_vk_memory), VK_VARIANTS_110 (see
-# below).
+# below), SKIP_CROSSOVER=1 (step 3), SKIP_64_256=1.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out="${OUT:-out/device}"
@@ -74,8 +74,8 @@ if [ "${REPEAT_16M:-0}" = 1 ]; then  # a second pair, for the run-to-run spread
   [ "${SKIP_BASE:-0}" = 1 ] || bench lake_1m_16m_again base 70 0.125 0.0079
 fi
 [ "${VS_FIRST:-0}" = 1 ] && vs_triangle
-echo "== crossover: the CLI end to end (device creation included), wall seconds $(date -u +%T)"
-for a in 20 5 1.25 0.3 0.08; do
+[ "${SKIP_CROSSOVER:-0}" = 1 ] || echo "== crossover: the CLI end to end (device creation included), wall seconds $(date -u +%T)"
+[ "${SKIP_CROSSOVER:-0}" = 1 ] || for a in 20 5 1.25 0.3 0.08; do
   timeout 60 ./.devbin/gdmr -V -pq30a$a --backend auto --output /tmp/xover assets/lake_superior.poly | grep -E "^(backend|refine) " | tee -a "$out/crossover.txt"
   for be in cpu cuda vulkan; do
     mis=(); [ "$be" != cpu ] && mis=(--mis device)
@@ -97,8 +97,8 @@ bench lake110 new 100 0.00115
 for variant in ${VK_VARIANTS_110:-}; do
   GDMR_VK_ALLOCATION=$variant GDMR_TRACE_GROWTH=1 BENCH_BACKENDS=vulkan bench "lake110_vk_$variant" new 60 0.00115
 done
-bench lake64 new 70 0.00197
-bench lake256 new 120 0.000493
+[ "${SKIP_64_256:-0}" = 1 ] || bench lake64 new 70 0.00197
+[ "${SKIP_64_256:-0}" = 1 ] || bench lake256 new 120 0.000493
 [ -n "${GDMR_LARGEST_AREA:-}" ] && BENCH_BACKENDS="${LARGEST_BACKENDS:-cuda,vulkan}" bench lake_largest new "${GDMR_LARGEST_SECONDS:-150}" "$GDMR_LARGEST_AREA"
 [ "${VS_FIRST:-0}" = 1 ] || vs_triangle
 echo "== end $(date -u +%T)"
