@@ -1,8 +1,8 @@
 // Vulkan device memory on its own, no mesh: what creating and freeing a mesh buffer (VkBufferBox) costs per size,
 // and how fast a pass streams and gathers through buffers below and above 4 GiB, at offsets below and above
 // 4 GiB. Issue 17: on an H100, Vulkan's buffer growth cost 20x CUDA's for the same buffers, and the refinement
-// passes ran 10-30x slower once a mesh buffer passed 4 GiB (docs/BENCHMARKS.md). GDMR_VK_ALLOCATION picks the
-// allocation variants to compare (src/engine/backends/vulkan/vk_buffer.cpp).
+// passes ran 10-30x slower once a mesh buffer passed 4 GiB (docs/BENCHMARKS.md). GDMR_VK_ALLOCATION=shared
+// allocates as gdmr did before run 13, without dedicated allocations (src/engine/backends/vulkan/vk_buffer.cpp).
 //
 //   bench_vk_memory [LARGEST_GIB (default 6)]
 #include <algorithm>

@@ -28,7 +28,7 @@ fi
 [ "${TESTS_ONLY:-0}" = 1 ] && exit 0
 if [ "${VK_MEMORY:-1}" = 1 ] && [ -x ./.devbin/bench_vk_memory ]; then
   # Vulkan allocation cost and passes through buffers below / above 4 GiB, per allocation variant (issue 17).
-  for variant in "" dedicated storage dedicated,storage; do
+  for variant in "" shared; do
     echo "== bench_vk_memory '$variant' $(date -u +%T)"
     GDMR_VK_ALLOCATION=$variant timeout 60 ./.devbin/bench_vk_memory 6 >> "$out/vk_memory.txt" 2>&1
     echo "exit $?"
@@ -93,7 +93,7 @@ if [ "${SKIP_PAPER:-0}" != 1 ]; then
 fi
 bench lake110 new 100 0.00115
 [ "${SKIP_BASE:-0}" = 1 ] || [ "${SKIP_BASE_110:-0}" = 1 ] || bench lake110 base 100 0.00115
-# VK_VARIANTS_110="dedicated storage": Vulkan at 110M once per GDMR_VK_ALLOCATION variant, growth traced.
+# VK_VARIANTS_110=shared: Vulkan at 110M once per GDMR_VK_ALLOCATION variant, growth traced.
 for variant in ${VK_VARIANTS_110:-}; do
   GDMR_VK_ALLOCATION=$variant GDMR_TRACE_GROWTH=1 BENCH_BACKENDS=vulkan bench "lake110_vk_$variant" new 60 0.00115
 done

@@ -270,7 +270,10 @@ void gpu_fetch_mesh(Mesh& out, uint32_t nv, uint32_t nt, Slots&& slots, Plain&& 
     for (const GpuArrayTransfer& a : arrays) plain(a);
     return;
   }
-  gpu_download_arrays(slots(total), arrays, threads, time);
+  const auto t1 = std::chrono::steady_clock::now();
+  auto& staging = slots(total);
+  time("host: fetch, of which preparing the staging slots", t1);
+  gpu_download_arrays(staging, arrays, threads, time);
 }
 
 // Grows every per-vertex and per-triangle buffer of either host for `vertices` and `triangles` (b.ensure(buffer,

@@ -41,27 +41,20 @@ struct MemoryWant {
   VkMemoryPropertyFlags required, preferred;
 };
 
-// GDMR_VK_ALLOCATION (for bench/bench_vk_memory and the scale runs; unset in normal use): a comma-separated set
-// of "dedicated" (mesh buffers get VkMemoryDedicatedAllocateInfo, which lets a driver pick its page size and
-// placement per buffer) and "storage" (mesh buffers without the vertex/index/indirect usages the viewer's
-// drawing needs). Read once.
-struct AllocationKnobs {
-  bool dedicated = false, storage_only = false;
-};
-const AllocationKnobs& allocation_knobs() {
-  static const AllocationKnobs k = [] {
-    AllocationKnobs out;
+// Every buffer gets its own VkDeviceMemory with VkMemoryDedicatedAllocateInfo naming it. On NVIDIA's driver that
+// made creating and freeing a buffer 30x cheaper (1 GiB: 0.5 ms against 16 ms each way, bench_vk_memory on an
+// H200) and took Vulkan's buffer growth at 109M triangles from 1.33 s to 0.12 s (docs/BENCHMARKS.md, run 13).
+// GDMR_VK_ALLOCATION=shared allocates without it, for bench_vk_memory's comparison. Read once.
+bool dedicated_allocations() {
+  static const bool dedicated = [] {
     const char* e = std::getenv("GDMR_VK_ALLOCATION");
-    const std::string v = e ? e : "";
-    out.dedicated = v.find("dedicated") != std::string::npos;
-    out.storage_only = v.find("storage") != std::string::npos;
-    return out;
+    return !(e && std::string(e) == "shared");
   }();
-  return k;
+  return dedicated;
 }
 
 Allocation allocate(VkContext& ctx, VkDeviceSize bytes, VkBufferUsageFlags usage, std::initializer_list<MemoryWant> wants,
-                    bool device_address, const std::string& name, bool dedicated = false) {
+                    bool device_address, const std::string& name) {
   // maxMemoryAllocationSize is where an allocation *may* start to fail (the spec lets a driver return
   // VK_ERROR_OUT_OF_DEVICE_MEMORY above it, not more): NVIDIA reports 4 GiB, which a 67M-triangle mesh's
   // candidate pool passed (H100 run 5), while its heap is 80 GB. So a larger allocation is tried, and a refusal
@@ -93,7 +86,7 @@ Allocation allocate(VkContext& ctx, VkDeviceSize bytes, VkBufferUsageFlags usage
   dedicated_info.buffer = a.buffer;
   VkMemoryAllocateInfo mai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   mai.pNext = device_address ? &flags : nullptr;
-  if (dedicated) {
+  if (dedicated_allocations()) {
     dedicated_info.pNext = mai.pNext;
     mai.pNext = &dedicated_info;
   }
@@ -164,13 +157,11 @@ void StagingBuffer::invalidate() {
 
 VkBufferBox::VkBufferBox(VkContext& ctx, VkDeviceSize bytes, std::string name)
     : ctx_(&ctx), size_(round16(bytes)), name_(std::move(name)) {
-  const AllocationKnobs& k = allocation_knobs();
-  VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
-                             VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT |
-                             VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT;
-  if (!k.storage_only) usage |= VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT;
-  Allocation a =
-      allocate(ctx, size_, usage, {{VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0}, {0, 0}}, true, name_, k.dedicated);
+  const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
+                                   VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT |
+                                   VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT |
+                                   VK_BUFFER_USAGE_INDEX_BUFFER_BIT;
+  Allocation a = allocate(ctx, size_, usage, {{VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0}, {0, 0}}, true, name_);
   buffer_ = a.buffer;
   memory_ = a.memory;
   VkBufferDeviceAddressInfo info{VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO, nullptr, buffer_};
