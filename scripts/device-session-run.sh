@@ -14,7 +14,7 @@
 # SKIP_BASE_110=1 (no baseline at 110M), VS_FIRST=1 (step 6 right after step 2, for a call with little device time left), SCALE_ONLY=1 (only the
 # GDMR_LARGEST_AREA run, in GDMR_LARGEST_SECONDS, on LARGEST_BACKENDS: the largest mesh a card holds),
 # REPEAT_16M=1 (the 1M/16M pair twice, for the spread), VK_MEMORY=0 (skips bench_vk_memory), VK_VARIANTS_110 (see
-# below), SKIP_CROSSOVER=1 (step 3), SKIP_64_256=1.
+# below), ENV_VARIANTS_110 (see below), SKIP_CROSSOVER=1 (step 3), SKIP_64_256=1.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out="${OUT:-out/device}"
@@ -94,6 +94,10 @@ fi
 bench lake110 new 100 0.00115
 [ "${SKIP_BASE:-0}" = 1 ] || [ "${SKIP_BASE_110:-0}" = 1 ] || bench lake110 base 100 0.00115
 # VK_VARIANTS_110=shared: Vulkan at 110M once per GDMR_VK_ALLOCATION variant, growth traced.
+# ENV_VARIANTS_110="GDMR_TRANSFER_THREADS=16 ...": CUDA at 110M once per NAME=VALUE setting.
+for setting in ${ENV_VARIANTS_110:-}; do
+  (export "$setting"; BENCH_BACKENDS=cuda bench "lake110_${setting//[^A-Za-z0-9]/_}" new 60 0.00115)
+done
 for variant in ${VK_VARIANTS_110:-}; do
   GDMR_VK_ALLOCATION=$variant GDMR_TRACE_GROWTH=1 BENCH_BACKENDS=vulkan bench "lake110_vk_$variant" new 60 0.00115
 done
