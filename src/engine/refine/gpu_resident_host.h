@@ -128,6 +128,8 @@ struct ResidentGrowth {
   // The refined mesh's size where the bounds tell it up front (refine/size_estimate.h: an area bound on every
   // initial triangle), 0 where they do not or where reserving it failed: the first reserve sizes the arrays for it.
   uint64_t expected_triangles = 0;
+  // The arrays were reserved for expected_triangles (once: reserving again would add the vertices made since).
+  bool presized = false;
   // After a halt that asked for pools of `cands` candidates or records of `wins` winners: never sized below that.
   void demand(uint64_t cands, uint64_t wins) {
     if (candidates != UINT64_MAX) candidates = std::max(candidates, cands);
@@ -165,20 +167,26 @@ ResidentCapacity reserve_resident(B& b, uint32_t iterations, ResidentGrowth& gro
     b.reserve(static_cast<uint32_t>(std::min<double>(vertices + 1024, GDMR_NONE - 1)),
               static_cast<uint32_t>(std::min<double>(triangles + 1024, double(limit))), true);
   };
-  if (growth.expected_triangles >= resident_presize_min_triangles() && growth.expected_triangles > nt) {
+  // Once presized, the arrays get no headroom until the mesh passes the estimate (a batch that needs more before
+  // that halts for exactly what it needs): headroom near the end, 10% over a mesh already close to its final size,
+  // was a last growth step that copied every array and held old and new blocks together (H200 run 13, 109M: the
+  // triangle arrays grew from 112.8M to 118M triangles two batches before the end), and reserving again each
+  // batch added the vertices made since to the vertex arrays, which ended at twice the vertices the mesh has.
+  if (!growth.presized && growth.expected_triangles >= resident_presize_min_triangles() && growth.expected_triangles > nt) {
     const double e = double(growth.expected_triangles);
     try {
       reserve_for(std::max<double>(nv * f, 0.51 * e + nv), std::max<double>(nt * f, 1.02 * e));
+      growth.presized = true;
     } catch (const LimitError&) {
       growth.expected_triangles = 0;  // grow as the mesh does
     }
   }
-  try {
-    reserve_for(nv * f, nt * f);
-  } catch (const LimitError&) {
-    // Headroom is an optimisation: under a memory budget (--gpu-memory) or a full device, go on with what fits; the
-    // device halts for what an iteration really needs, and only that ends the run at the limit.
-  }
+  if (!growth.presized || nt >= growth.expected_triangles) try {
+      reserve_for(nv * f, nt * f);
+    } catch (const LimitError&) {
+      // Headroom is an optimisation: under a memory budget (--gpu-memory) or a full device, go on with what fits;
+      // the device halts for what an iteration really needs, and only that ends the run at the limit.
+    }
   ResidentCapacity cap;
   cap.triangles = cap.vertices = UINT64_MAX;
   for (uint32_t k = 0; k < GDMR_NUM_BUFFERS; ++k) {
