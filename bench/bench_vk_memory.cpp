@@ -80,12 +80,13 @@ void time_access(VkContext& ctx, double largest_gib) {
     std::vector<uint64_t> offsets{0};
     if (total_words >= 2 * uint64_t(words)) offsets.push_back(total_words - words);  // the buffer's far end
     for (uint64_t first : offsets)
-      for (uint32_t mode : {0u, 1u, 2u, 3u}) {
+      for (uint32_t mode : {0u, 1u, 2u, 3u, 6u, 7u, 14u, 15u}) {
         if ((mode & 2u) && first + words > UINT32_MAX) continue;  // a 32-bit index cannot reach it
         const double ms = time_pass(ctx, pipe, src, dst, first, words, mode);
-        std::printf("buffers of %.2f GiB, %u words at %.2f GiB, %s, %s address: %.3f ms (%.0f GB/s)\n", gib, words,
-                    first * 4 / kGiB, (mode & 1) ? "gather" : "stream", (mode & 2) ? "32-bit index" : "64-bit",
-                    ms, 2.0 * words * 4 / 1e6 / ms);
+        const char* op = (mode & 8u) ? "64-bit atomicMax" : (mode & 4u) ? "32-bit atomicAdd" : "load + store";
+        std::printf("buffers of %.2f GiB, %u words at %.2f GiB, %s, %s address, %s: %.3f ms (%.0f GB/s)\n", gib,
+                    words, first * 4 / kGiB, (mode & 1) ? "gather" : "stream", (mode & 2) ? "32-bit index" : "64-bit",
+                    op, ms, 2.0 * words * 4 / 1e6 / ms);
       }
   }
 }

@@ -5,15 +5,19 @@
  *   mode bit 0 set (gather):   dst[first + i] = src[first + hash(i) % count], as the mesh passes read neighbours
  *   mode bit 1 clear: the element's address computed in 64 bits; set: a 32-bit element index into the array, as
  *   the mesh passes index theirs (first + i must then stay below 2^32)
+ *   mode bit 2 set (with bit 1): an atomicAdd on dst[first + j] instead of the store, as the claims passes do;
+ *   bit 3 set too: a 64-bit atomicMax on the uint64 at that word pair (flip_mark's claims)
  * `first` places the range anywhere in the buffer.
  */
 #version 450
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+#extension GL_EXT_shader_atomic_int64 : require
 
 layout(local_size_x = 256) in;
 
 layout(buffer_reference, std430, buffer_reference_align = 4) buffer Words { uint w[]; };
+layout(buffer_reference, std430, buffer_reference_align = 8) buffer Longs { uint64_t l[]; };
 
 layout(push_constant) uniform Push {
   Words src;
@@ -27,7 +31,13 @@ void main() {
   const uint i = gl_GlobalInvocationID.x + gl_GlobalInvocationID.y * gl_NumWorkGroups.x * gl_WorkGroupSize.x;
   if (i >= pc.count) return;
   const uint j = (pc.mode & 1u) == 0u ? i : uint((uint64_t(i) * 2654435761ul) % uint64_t(pc.count));
-  if ((pc.mode & 2u) != 0u) {
+  if ((pc.mode & 12u) == 12u) {
+    const uint f = uint(pc.first) / 2u;
+    atomicMax(Longs(pc.dst).l[f + j / 2u], uint64_t(i));
+  } else if ((pc.mode & 4u) != 0u) {
+    const uint f = uint(pc.first);
+    atomicAdd(pc.dst.w[f + j], 1u);
+  } else if ((pc.mode & 2u) != 0u) {
     const uint f = uint(pc.first);
     pc.dst.w[f + i] = pc.src.w[f + j] + 1u;
   } else {
