@@ -212,7 +212,9 @@ BACKEND_COLOURS = {"cpu": "#636363", "cgal": "#e6550d", "vulkan": "#3182bd", "cu
 # The scale figure: one colour per backend and mode (darker: the resident loop, lighter: device MIS pass by pass).
 MODE_COLOURS = {"vulkan": "#3182bd", "vulkan/device-mis": "#08519c", "vulkan/device-passes": "#6baed6",
                 "cuda": "#31a354", "cuda/device-mis": "#006d2c", "cuda/device-passes": "#74c476",
-                "cpu": "#636363", "cpu/device-mis": "#252525", "cpu/device-passes": "#969696"}
+                "cpu": "#636363", "cpu/device-mis": "#252525", "cpu/device-passes": "#969696",
+                # a baseline build's rows in the same run (bench/results/scale_*_run14.csv: backend + " baseline")
+                "vulkan/device-mis baseline": "#9ecae1", "cuda/device-mis baseline": "#a1d99b"}
 
 
 def short_backend(name):
