@@ -80,10 +80,14 @@ void time_access(VkContext& ctx, double largest_gib) {
     std::vector<uint64_t> offsets{0};
     if (total_words >= 2 * uint64_t(words)) offsets.push_back(total_words - words);  // the buffer's far end
     for (uint64_t first : offsets)
-      for (uint32_t mode : {0u, 1u, 2u, 3u, 6u, 7u, 14u, 15u}) {
+      for (uint32_t mode : {0u, 1u, 2u, 3u, 6u, 7u, 14u, 15u, 18u, 19u}) {
         if ((mode & 2u) && first + words > UINT32_MAX) continue;  // a 32-bit index cannot reach it
-        const double ms = time_pass(ctx, pipe, src, dst, first, words, mode);
-        const char* op = (mode & 8u) ? "64-bit atomicMax" : (mode & 4u) ? "32-bit atomicAdd" : "load + store";
+        // Records (bit 4): the same bytes as `words` words, as 56-byte records from the same byte offset.
+        const bool records = mode & 16u;
+        const uint64_t at = records ? first * 4 / 56 : first;
+        const uint32_t n = records ? static_cast<uint32_t>(uint64_t(words) * 4 / 56) : words;
+        const double ms = time_pass(ctx, pipe, src, dst, at, n, mode);
+        const char* op = records ? "56-byte records" : (mode & 8u) ? "64-bit atomicMax" : (mode & 4u) ? "32-bit atomicAdd" : "load + store";
         std::printf("buffers of %.2f GiB, %u words at %.2f GiB, %s, %s address, %s: %.3f ms (%.0f GB/s)\n", gib,
                     words, first * 4 / kGiB, (mode & 1) ? "gather" : "stream", (mode & 2) ? "32-bit index" : "64-bit",
                     op, ms, 2.0 * words * 4 / 1e6 / ms);

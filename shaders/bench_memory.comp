@@ -7,6 +7,8 @@
  *   the mesh passes index theirs (first + i must then stay below 2^32)
  *   mode bit 2 set (with bit 1): an atomicAdd on dst[first + j] instead of the store, as the claims passes do;
  *   bit 3 set too: a 64-bit atomicMax on the uint64 at that word pair (flip_mark's claims)
+ *   mode bit 4 set (with bit 1): 56-byte records, laid out as the candidate pool's (shaders/mesh.glsl), copied
+ *   from record j to record i, `count` records from record `first` (the pool passes 4 GiB first at 502M triangles)
  * `first` places the range anywhere in the buffer.
  */
 #version 450
@@ -18,6 +20,11 @@ layout(local_size_x = 256) in;
 
 layout(buffer_reference, std430, buffer_reference_align = 4) buffer Words { uint w[]; };
 layout(buffer_reference, std430, buffer_reference_align = 8) buffer Longs { uint64_t l[]; };
+struct Record {
+  double px, py, priority;
+  uint kind, loc, where_, source, segment, fp_begin, fp_count, new_triangles;
+};
+layout(buffer_reference, std430, buffer_reference_align = 8) buffer Records { Record r[]; };
 
 layout(push_constant) uniform Push {
   Words src;
@@ -31,7 +38,12 @@ void main() {
   const uint i = gl_GlobalInvocationID.x + gl_GlobalInvocationID.y * gl_NumWorkGroups.x * gl_WorkGroupSize.x;
   if (i >= pc.count) return;
   const uint j = (pc.mode & 1u) == 0u ? i : uint((uint64_t(i) * 2654435761ul) % uint64_t(pc.count));
-  if ((pc.mode & 12u) == 12u) {
+  if ((pc.mode & 16u) != 0u) {
+    const uint f = uint(pc.first);
+    Record x = Records(pc.src).r[f + j];
+    x.new_triangles += 1u;
+    Records(pc.dst).r[f + i] = x;
+  } else if ((pc.mode & 12u) == 12u) {
     const uint f = uint(pc.first) / 2u;
     atomicMax(Longs(pc.dst).l[f + j / 2u], uint64_t(i));
   } else if ((pc.mode & 4u) != 0u) {
