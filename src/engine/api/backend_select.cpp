@@ -65,20 +65,22 @@ std::unique_ptr<Backend> make_cuda(const BackendRequest& req, std::string& why_n
 // NVIDIA's driver, /dev/nvidia<N>. Without either, `auto` takes the CPU backend at once (well under a
 // millisecond) instead of paying the 0.5-1 s of loading the Vulkan drivers and the CUDA runtime to find none.
 // Elsewhere (no /dev) the drivers are asked.
-bool may_have_gpu() {
+// `nvidia_only`: only NVIDIA's device nodes count (the CUDA backend's devices).
+bool may_have_gpu(bool nvidia_only = false) {
 #ifdef __linux__
   namespace fs = std::filesystem;
   std::error_code ec;
   for (const char* dir : {"/dev/dri", "/dev"}) {
     for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
       const std::string n = it->path().filename().string();
-      if (n.rfind("renderD", 0) == 0) return true;
+      if (!nvidia_only && n.rfind("renderD", 0) == 0) return true;
       if (n.size() > 6 && n.rfind("nvidia", 0) == 0 && n[6] >= '0' && n[6] <= '9') return true;
     }
     ec.clear();
   }
   return false;
 #else
+  (void)nvidia_only;
   return true;
 #endif
 }
@@ -105,11 +107,18 @@ std::unique_ptr<Backend> make_backend(const BackendRequest& req, std::string& wh
     // A CPU Vulkan implementation (lavapipe) is never taken here: it is slower than the cpu backend.
     if (!may_have_gpu()) return make_cpu_backend();
     std::string a, b;
+    // CUDA first where it can run: on an NVIDIA card it is as fast as Vulkan or faster at every size measured
+    // (H200 and H100 runs 14 and 16, docs/BENCHMARKS.md: about 3x at 1M triangles, 1.2-1.4x at 16M, 1.02-1.07x
+    // from 64M) and the only one of the two that finishes 502M triangles there.
+    const bool cuda_first = may_have_gpu(true);
+    if (cuda_first)
+      if (auto c = make_cuda(req, b)) return c;
 #ifdef GDMR_HAVE_VULKAN
     if (has_hardware_vulkan_device())
       if (auto v = make_vulkan(req, true, a)) return v;
 #endif
-    if (auto c = make_cuda(req, b)) return c;
+    if (!cuda_first)
+      if (auto c = make_cuda(req, b)) return c;
     return make_cpu_backend();
   }
   why_not = "unknown backend '" + req.name + "' (choose cpu, vulkan, cuda or auto)";

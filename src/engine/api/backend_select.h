@@ -30,8 +30,8 @@ bool auto_may_use_gpu();
 // measured on an H100, the CLI end to end: cpu faster at 101k triangles, the GPU at 420k).
 inline constexpr uint64_t kAutoGpuMinTriangles = 200000;
 
-// Creates the requested backend. "auto" takes a hardware GPU through Vulkan when there is one, else CUDA, else the
-// serial CPU reference (a CPU Vulkan implementation such as lavapipe is skipped by auto, but used when asked for
+// Creates the requested backend. "auto" takes CUDA where an NVIDIA device can run it (faster than or level with
+// Vulkan there at every size measured), else a hardware GPU through Vulkan, else the serial CPU reference (a CPU Vulkan implementation such as lavapipe is skipped by auto, but used when asked for
 // by name). auto decides without loading any driver when the machine has no GPU device node (Linux: no
 // /dev/dri/renderD*, no /dev/nvidia<N>), in well under a millisecond, and otherwise asks the Vulkan loader for a
 // hardware device before creating one. Returns nullptr with the reason in why_not when the named backend cannot be had.

@@ -286,8 +286,8 @@ Triangle switches (may be concatenated, numbers follow their letter: -pq30a0.08)
   -Q / -V    quiet / verbose (quality statistics, phase timings; -VV every iteration)
   -h         this help
 Long options:
-  --backend cpu|vulkan|cuda|auto   refinement backend (default auto: a hardware GPU through Vulkan, else CUDA,
-                      else the serial CPU reference)
+  --backend cpu|vulkan|cuda|auto   refinement backend (default auto: CUDA on an NVIDIA device, else a hardware
+                      GPU through Vulkan, else the serial CPU reference)
   --device N          GPU to use (Vulkan: index from --list-devices, or env GDMR_VK_DEVICE; CUDA: ordinal)
   --list-devices      list the Vulkan devices and exit
   --profile           print GPU time per pass (Vulkan)
