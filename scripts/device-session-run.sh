@@ -14,7 +14,8 @@
 # SKIP_BASE_110=1 (no baseline at 110M), VS_FIRST=1 (step 6 right after step 2, for a call with little device time left), SCALE_ONLY=1 (only the
 # GDMR_LARGEST_AREA run, in GDMR_LARGEST_SECONDS, on LARGEST_BACKENDS: the largest mesh a card holds),
 # REPEAT_16M=1 (the 1M/16M pair twice, for the spread), VK_MEMORY=0 (skips bench_vk_memory), VK_VARIANTS_110 (see
-# below), ENV_VARIANTS_110 (see below), SKIP_CROSSOVER=1 (step 3), SKIP_64_256=1.
+# below), ENV_VARIANTS_110 (see below), SKIP_CROSSOVER=1 (step 3), SKIP_64_256=1, VK_LARGE_DIAG=1 (only the
+# diagnosis of Vulkan at 350M-502M, after the tests).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out="${OUT:-out/device}"
@@ -60,6 +61,23 @@ pack() {  # Only 8 files come back from a device call (its README): everything i
   tar czf /tmp/results.tgz -C "$out" --exclude results.tgz --exclude run.log . && mv /tmp/results.tgz "$out/" &&
     find "$out" -type f ! -name results.tgz ! -name run.log -delete && echo "results in $out/results.tgz"
 }
+if [ "${VK_LARGE_DIAG:-0}" = 1 ]; then
+  # Vulkan past 254M triangles (issue 17, docs/BENCHMARKS.md run 15: 502M stalls in one batch): the CLI on Vulkan
+  # alone, every line time-stamped, GDMR_TRACE_GROWTH on, at ~350M in the resident loop, at 502M with one
+  # iteration per batch (which iteration stalls), and at 502M with the host driving each pass.
+  for spec in "v350 45 -pq30a0.00036" "v502_batch1 40 -pq30a0.00025 --batch 1" "v502_passes 75 -pq30a0.00025 --loop passes"; do
+    # shellcheck disable=SC2086  # the spec is split on purpose
+    set -- $spec
+    name=$1 secs=$2
+    shift 2
+    echo "== $name $(date -u +%T)"
+    GDMR_TRACE_GROWTH=1 timeout "$secs" ./.devbin/gdmr -VV -NEP --no-coarsen --backend vulkan --mis device "$@" \
+      assets/lake_superior.poly 2>&1 | while IFS= read -r l; do echo "$(date +%T.%N | cut -c1-12) $l"; done > "$out/$name.log"
+    echo "exit ${PIPESTATUS[0]}"; grep -vE "^.{13}(alloc|free) " "$out/$name.log" | tail -3
+  done
+  pack
+  exit 0
+fi
 if [ "${SCALE_ONLY:-0}" = 1 ]; then
   # shellcheck disable=SC2086  # several areas may be given, space-separated
   BENCH_BACKENDS="${LARGEST_BACKENDS:-cuda,vulkan}" bench lake_largest new "${GDMR_LARGEST_SECONDS:-400}" $GDMR_LARGEST_AREA
