@@ -57,7 +57,9 @@ TEST(ClaimMis, WinnersAreIndependentInTriangleOrderAndEveryLoserLostToAHigherKey
   std::set<uint32_t> won(w.begin(), w.end());
   for (size_t k = 0; k < w.size(); ++k) {
     // Ordered by their first footprint triangle (the order every backend allocates slots in).
-    if (k) EXPECT_LT(set.footprint[set.cands[w[k - 1]].fp_begin], set.footprint[set.cands[w[k]].fp_begin]);
+    if (k) {
+      EXPECT_LT(set.footprint[set.cands[w[k - 1]].fp_begin], set.footprint[set.cands[w[k]].fp_begin]);
+    }
     const Candidate& c = set.cands[w[k]];
     for (uint32_t i = 0; i < c.fp_count; ++i) {
       EXPECT_EQ(owner[set.footprint[c.fp_begin + i]], 0u) << "two winners share triangle " << set.footprint[c.fp_begin + i];
