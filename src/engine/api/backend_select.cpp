@@ -60,29 +60,32 @@ std::unique_ptr<Backend> make_cuda(const BackendRequest& req, std::string& why_n
 #endif
 }
 
-// Whether this machine can have a hardware GPU at all, decided from device nodes without loading any driver:
-// on Linux every GPU a Vulkan or CUDA driver can use shows up as a DRM render node (/dev/dri/renderD*) or, for
-// NVIDIA's driver, /dev/nvidia<N>. Without either, `auto` takes the CPU backend at once (well under a
-// millisecond) instead of paying the 0.5-1 s of loading the Vulkan drivers and the CUDA runtime to find none.
-// Elsewhere (no /dev) the drivers are asked.
-// `nvidia_only`: only NVIDIA's device nodes count (the CUDA backend's devices).
-bool may_have_gpu(bool nvidia_only = false) {
+// The GPU device nodes this machine has, found without loading any driver: on Linux every GPU a Vulkan or CUDA
+// driver can use shows up as a DRM render node (/dev/dri/renderD*) or, for NVIDIA's driver (the CUDA backend's
+// devices), /dev/nvidia<N>. Without either, `auto` takes the CPU backend at once (well under a millisecond)
+// instead of paying the 0.5-1 s of loading the Vulkan drivers and the CUDA runtime to find none. Elsewhere (no
+// /dev) both are assumed, and the drivers are asked.
+struct GpuDeviceNodes {
+  bool render = false, nvidia = false;
+  bool any() const { return render || nvidia; }
+};
+GpuDeviceNodes gpu_device_nodes() {
+  GpuDeviceNodes out;
 #ifdef __linux__
   namespace fs = std::filesystem;
   std::error_code ec;
   for (const char* dir : {"/dev/dri", "/dev"}) {
     for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
       const std::string n = it->path().filename().string();
-      if (!nvidia_only && n.rfind("renderD", 0) == 0) return true;
-      if (n.size() > 6 && n.rfind("nvidia", 0) == 0 && n[6] >= '0' && n[6] <= '9') return true;
+      out.render |= n.rfind("renderD", 0) == 0;
+      out.nvidia |= n.size() > 6 && n.rfind("nvidia", 0) == 0 && n[6] >= '0' && n[6] <= '9';
     }
     ec.clear();
   }
-  return false;
 #else
-  (void)nvidia_only;
-  return true;
+  out.render = out.nvidia = true;
 #endif
+  return out;
 }
 
 #ifdef GDMR_HAVE_VULKAN
@@ -96,7 +99,7 @@ bool has_hardware_vulkan_device() {
 
 }  // namespace
 
-bool auto_may_use_gpu() { return may_have_gpu(); }
+bool auto_may_use_gpu() { return gpu_device_nodes().any(); }
 
 std::unique_ptr<Backend> make_backend(const BackendRequest& req, std::string& why_not) {
   why_not.clear();
@@ -105,12 +108,13 @@ std::unique_ptr<Backend> make_backend(const BackendRequest& req, std::string& wh
   if (req.name == "cuda") return make_cuda(req, why_not);
   if (req.name == "auto") {
     // A CPU Vulkan implementation (lavapipe) is never taken here: it is slower than the cpu backend.
-    if (!may_have_gpu()) return make_cpu_backend();
+    const GpuDeviceNodes nodes = gpu_device_nodes();
+    if (!nodes.any()) return make_cpu_backend();
     std::string a, b;
     // CUDA first where it can run: on an NVIDIA card it is as fast as Vulkan or faster at every size measured
     // (H200 and H100 runs 14 and 16, docs/BENCHMARKS.md: about 3x at 1M triangles, 1.2-1.4x at 16M, 1.02-1.07x
     // from 64M) and the only one of the two that finishes 502M triangles there.
-    const bool cuda_first = may_have_gpu(true);
+    const bool cuda_first = nodes.nvidia;
     if (cuda_first)
       if (auto c = make_cuda(req, b)) return c;
 #ifdef GDMR_HAVE_VULKAN

@@ -25,16 +25,19 @@ const std::vector<std::string>& backend_names();
 // /dev/dri/renderD*, no /dev/nvidia<N>), decided without loading any driver.
 bool auto_may_use_gpu();
 
-// Below this many expected triangles (refine/size_estimate.h estimate_refined_size) `auto` takes the cpu backend: the GPU's start (driver, device, pipelines)
-// and per-iteration latency cost more than the serial run (docs/BENCHMARKS.md, "Where auto switches to the GPU";
-// measured on an H100, the CLI end to end: cpu faster at 101k triangles, the GPU at 420k).
+// Below this many expected triangles (refine/size_estimate.h estimate_refined_size) `auto` takes the cpu
+// backend: the GPU's start (driver, device, pipelines) and per-iteration latency cost more than the serial run
+// (docs/BENCHMARKS.md, "Where auto switches to the GPU"; measured on an H100, the CLI end to end: cpu faster at
+// 101k triangles, the GPU at 420k).
 inline constexpr uint64_t kAutoGpuMinTriangles = 200000;
 
 // Creates the requested backend. "auto" takes CUDA where an NVIDIA device can run it (faster than or level with
-// Vulkan there at every size measured), else a hardware GPU through Vulkan, else the serial CPU reference (a CPU Vulkan implementation such as lavapipe is skipped by auto, but used when asked for
-// by name). auto decides without loading any driver when the machine has no GPU device node (Linux: no
-// /dev/dri/renderD*, no /dev/nvidia<N>), in well under a millisecond, and otherwise asks the Vulkan loader for a
-// hardware device before creating one. Returns nullptr with the reason in why_not when the named backend cannot be had.
+// Vulkan there at every size measured), else a hardware GPU through Vulkan, else the serial CPU reference (a CPU
+// Vulkan implementation such as lavapipe is skipped by auto, but used when asked for by name). auto decides
+// without loading any driver when the machine has no GPU device node (Linux: no /dev/dri/renderD*, no
+// /dev/nvidia<N>), in well under a millisecond; otherwise it tries CUDA where an NVIDIA node exists, then asks the
+// Vulkan loader for a hardware device before creating one. Returns nullptr with the reason in why_not when the
+// named backend cannot be had.
 std::unique_ptr<Backend> make_backend(const BackendRequest& req, std::string& why_not);
 
 // Per-pass GPU times of a backend that records them (empty otherwise), as "name ms dispatches" lines.
