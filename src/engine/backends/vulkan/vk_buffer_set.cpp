@@ -10,13 +10,14 @@
 
 namespace gdmr {
 namespace {
-// GDMR_TRACE_GROWTH=1: one line on stderr per block allocated or freed, for the scale runs' diagnostics.
-bool trace_growth() {
+// GDMR_TRACE_GROWTH=1: one line on stderr per block allocated or freed ("alloc" / "free", name, MiB), for the
+// scale runs' diagnostics.
+void trace_growth(const char* what, const VkBufferBox& block) {
   static const bool on = [] {
     const char* e = std::getenv("GDMR_TRACE_GROWTH");
     return e && *e && *e != '0';
   }();
-  return on;
+  if (on) std::fprintf(stderr, "%s %s %.1f MiB\n", what, block.name().c_str(), block.size() / 1048576.0);
 }
 std::string mib(uint64_t bytes) {
   char buf[32];
@@ -29,12 +30,12 @@ VkBufferBox VkBufferSet::allocate(VkDeviceSize bytes, const std::string& name) {
   const auto t0 = std::chrono::steady_clock::now();
   VkBufferBox block(*ctx_, bytes, name);
   time("host: growth, of which allocating", t0);
-  if (trace_growth()) std::fprintf(stderr, "alloc %s %.1f MiB\n", name.c_str(), bytes / 1048576.0);
+  trace_growth("alloc", block);
   return block;
 }
 void VkBufferSet::release(VkBufferBox& block) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (trace_growth()) std::fprintf(stderr, "free %s %.1f MiB\n", block.name().c_str(), block.size() / 1048576.0);
+  trace_growth("free", block);
   block = VkBufferBox();
   time("host: growth, of which freeing", t0);
 }
@@ -142,6 +143,8 @@ bool VkBufferSet::flush() {
   });
   time("host: growth, of which copy + zero-fill submits", t0);
   const auto t1 = std::chrono::steady_clock::now();
+  for (const Pending& g : pending_)
+    if (g.old.valid()) trace_growth("free", g.old);  // a kept array's old block, copied from above
   pending_.clear();
   time("host: growth, of which freeing", t1);
   return true;
