@@ -128,7 +128,7 @@ ExistingMeshParts existing_mesh_from_arrays(const ExistingMeshArrays& a) {
   info.point_markers = p.point_markers;
   info.num_triangle_attrs = a.triangle_attributes.empty() ? 0 : 1;
   info.triangle_attrs.assign(a.triangle_attributes.begin(), a.triangle_attributes.end());
-  parts.mesh = triangle_mesh(p.points, corners, info.triangle_attrs, "<input>");
+  parts.mesh = triangle_mesh(MeshArray<Vec2>(p.points.begin(), p.points.end()), corners, info.triangle_attrs, "<input>");
   // Segments or holes play the .poly's part (its vertices are the mesh's: the same array).
   parts.has_poly = !p.segments.empty() || !p.holes.empty();
   if (parts.has_poly) {

@@ -15,7 +15,7 @@ Mesh read_triangle_mesh(const std::string& node_path, const std::string& ele_pat
   TriangleMeshFileInfo local;
   TriangleMeshFileInfo& fi = info ? *info : local;
   fi = TriangleMeshFileInfo{};
-  std::vector<Vec2> points;
+  MeshArray<Vec2> points;  // the mesh's own array, moved into it
 
   // ---- .node ----
   TextRecords node(node_path);
@@ -29,7 +29,7 @@ Mesh read_triangle_mesh(const std::string& node_path, const std::string& ele_pat
   if (na < 0 || na > 1000000) node.fail("bad attribute count " + std::to_string(na));
   if (nb != 0 && nb != 1) node.fail("boundary marker count must be 0 or 1, not " + std::to_string(nb));
   fi.num_point_attrs = static_cast<int>(na);
-  points.resize(nv);
+  points.resize(nv, Vec2{});
   fi.point_markers.assign(nv, 0);
   fi.point_attrs.assign(nv, {});
   for (long long v = 0; v < nv; ++v) {
@@ -78,11 +78,11 @@ Mesh read_triangle_mesh(const std::string& node_path, const std::string& ele_pat
   return triangle_mesh(std::move(points), tri, fi.triangle_attrs, ele_path);
 }
 
-Mesh triangle_mesh(std::vector<Vec2> points, const std::vector<uint32_t>& corners, const std::vector<double>& attrs,
+Mesh triangle_mesh(MeshArray<Vec2> points, const std::vector<uint32_t>& corners, const std::vector<double>& attrs,
                    const std::string& name) {
   Mesh m;
   const size_t nv = points.size(), nt = corners.size() / 3;
-  m.points.assign(points.begin(), points.end());
+  m.points = std::move(points);
   m.vert_kind.assign(nv, GDMR_VERT_FREE);
   m.num_input_vertices = static_cast<uint32_t>(nv);
   m.reserve_triangles(nt);

@@ -40,7 +40,7 @@ Mesh read_triangle_mesh(const std::string& node_path, const std::string& ele_pat
 // attribute per triangle or none. The result is as read_triangle_mesh's: a clockwise list turned around as a
 // whole, the attributes as a region table, neighbours linked (InputError "<name>: ..." where three triangles
 // share an edge or two run it the same way).
-Mesh triangle_mesh(std::vector<Vec2> points, const std::vector<uint32_t>& corners, const std::vector<double>& attrs,
+Mesh triangle_mesh(MeshArray<Vec2> points, const std::vector<uint32_t>& corners, const std::vector<double>& attrs,
                    const std::string& name);
 
 }  // namespace gdmr

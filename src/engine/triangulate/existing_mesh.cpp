@@ -238,7 +238,7 @@ ExistingMesh prepare_existing_mesh(ExistingMeshParts parts) {
     if (const uint32_t tw = m.twin(e); tw != GDMR_NONE) m.tri_seg[3 * GDMR_EDGE_TRI(tw) + GDMR_EDGE_IDX(tw)] = s;
   }
   m.segments = joined.segments;
-  m.vert_kind.assign(joined.vert_kind.begin(), joined.vert_kind.end());
+  m.vert_kind = std::move(joined.vert_kind);
 
   Pslg& p = out.pslg;
   p.source = parts.node;

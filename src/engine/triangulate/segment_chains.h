@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "../core/no_init_allocator.h"
 #include "../core/pslg.h"
 
 namespace gdmr {
@@ -21,8 +22,9 @@ struct JoinedSegments {
   std::vector<Segment> segments;
   std::vector<SourceLine> lines;     // per segment: the line of its first listed subsegment
   std::vector<uint32_t> segment_of;  // per subsegment: the segment it is part of
-  std::vector<uint32_t> vert_kind;   // per vertex: GDMR_VERT_INPUT (a segment end), a segment id (a vertex
-                                     // inside that segment) or GDMR_VERT_FREE (on no subsegment)
+  MeshArray<uint32_t> vert_kind;     // per vertex: GDMR_VERT_INPUT (a segment end), a segment id (a vertex
+                                     // inside that segment) or GDMR_VERT_FREE (on no subsegment): the
+                                     // mesh's own array, moved into it
 };
 
 // A vertex continues a segment when exactly two subsegments meet there, with the same marker, and it lies on
