@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "refine/gpu_fetch_ahead.h"
 #include "refine/gpu_host.h"
 
 namespace gdmr {
@@ -118,6 +119,56 @@ TEST(GpuTransfer, EmptyMeshAndParallelMemcpy) {
     gpu_parallel_memcpy(b.data(), a.data(), n, 4);
     EXPECT_TRUE(a == b) << n << " bytes";
   }
+}
+
+// The fetch's arrays readied during the loop (refine/gpu_fetch_ahead.h): taken at the mesh's sizes when it fits
+// the estimate, the download then filling them as it fills arrays the fetch sized itself; dropped, `out`
+// untouched, when the mesh outgrew the estimate; nothing to take once taken or before a start.
+TEST(GpuTransfer, FetchAheadArraysServeAMeshThatFits) {
+  const uint32_t nv = 20011, nt = 40009;
+  Mesh src = sample_mesh(nv, nt);
+  std::vector<std::vector<uint8_t>> device(GDMR_NUM_BUFFERS);
+  for (const GpuArrayTransfer& a : gpu_mesh_arrays(src)) device[a.buffer].assign(a.bytes + 64, 0);
+  FakeStaging st(device, 4096, 3);
+  gpu_upload_arrays(st, gpu_mesh_arrays(src), 3);
+
+  GpuFetchAhead ahead;
+  Mesh out;
+  EXPECT_FALSE(ahead.take(out, nv, nt)) << "nothing started";
+  ahead.start(nv + 100, nt + 1000, 3);
+  ASSERT_TRUE(ahead.started());
+  EXPECT_EQ(ahead.vertices(), nv + 100);
+  EXPECT_EQ(ahead.triangles(), nt + 1000);
+  ASSERT_TRUE(ahead.take(out, nv, nt));
+  EXPECT_FALSE(ahead.started()) << "taken once";
+  ASSERT_EQ(out.points.size(), nv);
+  ASSERT_EQ(out.vert_kind.size(), nv);
+  ASSERT_EQ(out.tri_v.size(), 3 * size_t(nt));
+  ASSERT_EQ(out.tri_n.size(), 3 * size_t(nt));
+  ASSERT_EQ(out.tri_seg.size(), 3 * size_t(nt));
+  ASSERT_EQ(out.tri_region.size(), nt);
+  EXPECT_GE(out.tri_v.capacity(), 3 * size_t(nt + 1000)) << "the readied storage itself, not a fresh one";
+  gpu_download_arrays(st, gpu_mesh_arrays(out), 3);
+  EXPECT_EQ(std::memcmp(out.points.data(), src.points.data(), src.points.size() * sizeof(Vec2)), 0);
+  EXPECT_TRUE(out.vert_kind == src.vert_kind);
+  EXPECT_TRUE(out.tri_v == src.tri_v);
+  EXPECT_TRUE(out.tri_n == src.tri_n);
+  EXPECT_TRUE(out.tri_seg == src.tri_seg);
+  EXPECT_TRUE(out.tri_region == src.tri_region);
+
+  // Outgrown: dropped, the mesh as it was.
+  Mesh kept = sample_mesh(10, 20);
+  ahead.start(nv, nt, 2);
+  EXPECT_FALSE(ahead.take(kept, nv, nt + 1));
+  EXPECT_FALSE(ahead.started());
+  EXPECT_EQ(kept.num_triangles(), 20u);
+  EXPECT_EQ(kept.num_vertices(), 10u);
+  // Started and dropped (a new load), or replaced by a second start: nothing left running or to take.
+  ahead.start(nv, nt, 2);
+  ahead.start(nv / 2, nt / 2, 2);
+  EXPECT_EQ(ahead.triangles(), nt / 2);
+  ahead.drop();
+  EXPECT_FALSE(ahead.take(kept, 1, 1));
 }
 
 TEST(GpuTransfer, ScratchBuffersAreNotPreserved) {

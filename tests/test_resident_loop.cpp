@@ -439,6 +439,44 @@ TEST_P(ResidentRuns, StagedTransfersKeepTheMesh) {
   }
 }
 
+// The fetch's host arrays and staging slots readied while the loop runs (refine/gpu_fetch_ahead.h; for runs whose
+// final size is known and large: GDMR_PRESIZE_MIN_TRIANGLES=0 and GDMR_STAGED_TRANSFER_MIN=0 take this one) give
+// the same mesh as the fetch that sizes its arrays itself (GDMR_FETCH_AHEAD=0), and every fetch of a run in the
+// viewer's way (a fetch after each batch: the readied arrays serve the first, the others size their own) too.
+TEST_P(ResidentRuns, FetchReadiedDuringTheLoopKeepsTheMesh) {
+  GDMR_SKIP_IF_UNAVAILABLE(GetParam());
+  const RefineOptions opt = device_mis(30, 2);
+  const Outcome& ref = reference("lake_superior_coarse_q30_a2", "lake_superior_coarse", opt);
+  ASSERT_EQ(setenv("GDMR_PRESIZE_MIN_TRIANGLES", "0", 1), 0);
+  ASSERT_EQ(setenv("GDMR_STAGED_TRANSFER_MIN", "0", 1), 0);
+  for (const char* ahead : {"1", "0"}) {
+    ASSERT_EQ(setenv("GDMR_FETCH_AHEAD", ahead, 1), 0);
+    const Outcome r = refine(GetParam(), "lake_superior_coarse", opt);
+    const std::string what = std::string("fetch ahead ") + ahead + " on " + GetParam();
+    expect_same_outcome(ref.report, r.report, what);
+    expect_same_mesh(ref.mesh, r.mesh, what);
+  }
+  ASSERT_EQ(setenv("GDMR_FETCH_AHEAD", "1", 1), 0);
+  {
+    Mesh mesh = input("lake_superior_coarse").init.mesh;
+    BackendHandle b = make_test_backend(GetParam());
+    Refiner refiner(*b, mesh, opt);
+    Mesh seen;
+    uint32_t fetches = 0;
+    refiner.run([&](const IterationStats&) {
+      b.backend->fetch(seen);
+      ++fetches;
+      return true;
+    });
+    EXPECT_GT(fetches, 1u);
+    expect_same_mesh(ref.mesh, mesh, "fetch ahead, a fetch per iteration, on " + GetParam());
+    expect_same_mesh(ref.mesh, seen, "the last of those fetches on " + GetParam());
+  }
+  unsetenv("GDMR_FETCH_AHEAD");
+  unsetenv("GDMR_STAGED_TRANSFER_MIN");
+  unsetenv("GDMR_PRESIZE_MIN_TRIANGLES");
+}
+
 // ---- 4. The observer sees every iteration of a batch ---------------------------------------------------------------
 
 TEST_P(ResidentRuns, ObserverSeesEveryResidentIteration) {

@@ -182,6 +182,11 @@ inline void gpu_size_mesh_arrays(Mesh& out, uint32_t nv, uint32_t nt, unsigned t
   out.vert_kind.resize(nv);
 }
 
+// The bytes of those arrays for a mesh of `nv` vertices and `nt` triangles.
+inline uint64_t gpu_mesh_bytes(uint64_t nv, uint64_t nt) {
+  return (sizeof(Vec2) + 4) * nv + (3 * 4 * 3 + 4) * nt;
+}
+
 inline uint64_t gpu_transfer_bytes(std::span<const GpuArrayTransfer> arrays) {
   uint64_t total = 0;
   for (const GpuArrayTransfer& a : arrays) total += a.bytes;
@@ -256,14 +261,19 @@ void gpu_upload_mesh(Mesh& mesh, Slots&& slots, Plain&& plain) {
   }
   gpu_upload_arrays(slots(total), arrays, gpu_transfer_threads());
 }
-// The fetch also sizes the host arrays (on several threads) for `nv` vertices and `nt` triangles.
+// The fetch also sizes the host arrays (on several threads) for `nv` vertices and `nt` triangles, or takes the
+// ones `ready` made during the loop (`ready` returns true when it has put them in `out` at those sizes).
 // With `time`, as gpu_download_arrays, plus the sizing.
-template <class Slots, class Plain, class Timer = GpuNoTimer>
-void gpu_fetch_mesh(Mesh& out, uint32_t nv, uint32_t nt, Slots&& slots, Plain&& plain, Timer&& time = {}) {
+template <class Ready, class Slots, class Plain, class Timer = GpuNoTimer>
+void gpu_fetch_mesh(Mesh& out, uint32_t nv, uint32_t nt, Ready&& ready, Slots&& slots, Plain&& plain, Timer&& time = {}) {
   const unsigned threads = gpu_transfer_threads();
   const auto t0 = std::chrono::steady_clock::now();
-  gpu_size_mesh_arrays(out, nv, nt, threads);
-  time("host: fetch, of which sizing the host arrays", t0);
+  if (ready(out, nv, nt)) {
+    time("host: fetch, of which waiting for the host arrays readied during the loop", t0);
+  } else {
+    gpu_size_mesh_arrays(out, nv, nt, threads);
+    time("host: fetch, of which sizing the host arrays", t0);
+  }
   const std::vector<GpuArrayTransfer> arrays = gpu_mesh_arrays(out);
   const uint64_t total = gpu_transfer_bytes(arrays);
   if (total == 0 || total < gpu_staged_transfer_min_bytes()) {

@@ -194,6 +194,7 @@ class CudaBackend final : public GpuBackendFlow<CudaBackend, CudaBackendApi, Pas
         }
       });
     }
+    while_device_runs();
     buf_[GDMR_BUF_LOOP].download_bytes(loop, 4 * size_t(GDMR_LOOP_WORDS(n)));
     host_time("host: resident launches + wait", t0);
     if (profiler_) profiler_->collect(profile_);

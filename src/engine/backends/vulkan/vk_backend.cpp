@@ -173,7 +173,7 @@ class VulkanBackend final : public GpuBackendFlow<VulkanBackend, VulkanBackendAp
       const VkBufferCopy region{0, 0, loop_bytes};
       vkCmdCopyBuffer(cmd, buf_[GDMR_BUF_LOOP].handle(), st.handle(), 1, &region);
       transfer_to_host_barrier(cmd);
-    });
+    }, [&] { while_device_runs(); });
     claims_dirty_ = false;
     log_.host_time("host: resident record + submit + wait", t0);
     st.invalidate();
@@ -210,14 +210,16 @@ class VulkanBackend final : public GpuBackendFlow<VulkanBackend, VulkanBackendAp
   // Records `body` into one submit and waits. A device loss or other Vulkan failure is re-thrown naming the
   // passes of that submit, so the user learns which pass failed.
   template <class F>
-  void record(F&& body) {
+  void record(F&& body, const std::function<void()>& while_running = {}) {
     flush_growth();
     log_.new_submit();
     try {
-      ctx_->submit_and_wait([&](VkCommandBuffer cmd) {
-        log_.reset(cmd);
-        body(cmd);
-      });
+      ctx_->submit_and_wait(
+          [&](VkCommandBuffer cmd) {
+            log_.reset(cmd);
+            body(cmd);
+          },
+          while_running);
     } catch (const VulkanError& e) {
       log_.rethrow_in_submit(e);
     }

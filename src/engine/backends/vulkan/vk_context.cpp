@@ -361,7 +361,8 @@ uint32_t VkContext::find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags r
   return fallback;
 }
 
-void VkContext::submit_and_wait(const std::function<void(VkCommandBuffer)>& record) {
+void VkContext::submit_and_wait(const std::function<void(VkCommandBuffer)>& record,
+                                const std::function<void()>& while_running) {
   if (in_submit_)
     throw std::logic_error("VkContext::submit_and_wait re-entered (a transfer inside a recording callback?)");
   in_submit_ = true;
@@ -372,7 +373,15 @@ void VkContext::submit_and_wait(const std::function<void(VkCommandBuffer)>& reco
   VkCommandBuffer cmd = once_->begin();
   record(cmd);
   once_->end();
-  once_->submit_and_wait();
+  if (!while_running) return once_->submit_and_wait();
+  once_->submit();
+  try {
+    while_running();
+  } catch (...) {
+    once_->wait();  // the command buffer must not be reused while the GPU still runs it
+    throw;
+  }
+  once_->wait();
 }
 
 StagingBuffer& VkContext::staging() {

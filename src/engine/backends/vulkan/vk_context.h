@@ -111,9 +111,11 @@ class VkContext {
   uint32_t find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags required,
                             VkMemoryPropertyFlags preferred = 0) const;
 
-  // Records `record` into the context's one-shot command buffer, submits it and waits for it to finish.
+  // Records `record` into the context's one-shot command buffer, submits it and waits for it to finish; with
+  // `while_running`, calls it between the submit and the wait (host work that overlaps the GPU's).
   // Not re-entrant: `record` must not itself transfer (upload/download/fill/grow) — use a CommandBuffer.
-  void submit_and_wait(const std::function<void(VkCommandBuffer)>& record);
+  void submit_and_wait(const std::function<void(VkCommandBuffer)>& record,
+                       const std::function<void()>& while_running = {});
 
   // The host-visible buffer VkBufferBox::upload/download stream through (created on first use, 32 MiB unless
   // set_staging_bytes chose otherwise; bigger transfers go in chunks of that size).
