@@ -293,6 +293,30 @@ TEST_P(ResidentRuns, FlipRoundsRunOutAndTheHostFinishesThem) {
 }
 
 
+// The CUDA backend runs a batch that can reach only a few thousand triangles as one launch of one block
+// (resident_block_kernel, cuda_passes.cu), larger ones as a launch per pass. Forced one way or the other
+// (GDMR_CUDA_BLOCK_LOOP_TRIANGLES: 0 never, 2^30 always), every case gives the reference's mesh and iterations,
+// at batch 1 (a launch per iteration) and 8.
+TEST_P(ResidentRuns, CudaOneBlockAndLaunchPerPassGiveTheSameMesh) {
+  if (GetParam() != "cuda") GTEST_SKIP() << "only the CUDA backend has the one-block loop";
+  GDMR_SKIP_IF_UNAVAILABLE(GetParam());
+  for (const Case& c : kCases) {
+    const Outcome& ref = reference(c.name, c.asset, c.opt);
+    for (const char* max : {"0", "1073741824"})
+      for (const uint32_t batch : {1u, 8u}) {
+        RefineOptions o = c.opt;
+        o.resident_batch = batch;
+        ASSERT_EQ(setenv("GDMR_CUDA_BLOCK_LOOP_TRIANGLES", max, 1), 0);
+        const Outcome r = refine(GetParam(), c.asset, o);
+        unsetenv("GDMR_CUDA_BLOCK_LOOP_TRIANGLES");
+        const std::string what = std::string(c.name) + ", one block up to " + max + " triangles, batch " + std::to_string(batch);
+        expect_same_outcome(ref.report, r.report, what);
+        expect_same_mesh(ref.mesh, r.mesh, what);
+        expect_mode(r, true, what);
+      }
+  }
+}
+
 // ---- 2. Stops --------------------------------------------------------------------------------------------------
 
 // -S500: the device cuts the set that would pass the cap and halts after that iteration's flips.

@@ -112,6 +112,12 @@ class CudaBackend final : public GpuBackendFlow<CudaBackend, CudaBackendApi, Pas
   void create_buffers(const Mesh& mesh, const RefineOptions& opt) {
     for (uint32_t b = 0; b < GDMR_NUM_BUFFERS; ++b) {
       const size_t bytes = kGpuBuffers[b].bytes * gpu_initial_count(b, mesh, opt);
+      // The previous mesh's block serves again when it is at most 1 MiB larger (zeroed: stamps start at epoch 0):
+      // a run of a small domain otherwise spent more in 25 cudaFree / cudaMalloc pairs than in its refinement.
+      if (buf_[b].data() && buf_[b].size() >= bytes && buf_[b].size() - bytes <= (size_t(1) << 20)) {
+        buf_[b].fill_zero();
+        continue;
+      }
       buf_[b] = CudaBuffer();  // free the previous mesh's buffer before allocating this one's
       buf_[b] = CudaBuffer(bytes, kGpuBuffers[b].name);  // zero-filled: stamps start at epoch 0
     }
@@ -183,21 +189,64 @@ class CudaBackend final : public GpuBackendFlow<CudaBackend, CudaBackendApi, Pas
                                            grid_for(cand_cap, 128),     grid_for(gpu_scan_tiles(cap.triangles), 1),
                                            grid_for(cap.winners, 128),  grid_for(cap.work, 128)};
     const auto t0 = std::chrono::steady_clock::now();
-    for (uint32_t i = 0; i < n; ++i) {
-      PassArgs a = args(0);
-      resident_launches(a.p, [&](const ResidentStep& s, const PassParams& q) {
-        a.p = q;
-        switch (s.kind) {
-          case ResidentStep::Kind::kPlan: launch_counted(Kernel::kLoopPlan, a, 1, false); break;
-          case ResidentStep::Kind::kScanTiles: launch_counted(Kernel::kScanTiles, a, 1, true); break;
-          case ResidentStep::Kind::kPass: launch_counted(kernel_of(s.pass), a, grid[s.slot], true); break;
-        }
-      });
+    if (cap.triangles <= block_loop_max_triangles()) {
+      launch_block_loop(n);
+    } else {
+      for (uint32_t i = 0; i < n; ++i) {
+        PassArgs a = args(0);
+        resident_launches(a.p, [&](const ResidentStep& s, const PassParams& q) {
+          a.p = q;
+          switch (s.kind) {
+            case ResidentStep::Kind::kPlan: launch_counted(Kernel::kLoopPlan, a, 1, false); break;
+            case ResidentStep::Kind::kScanTiles: launch_counted(Kernel::kScanTiles, a, 1, true); break;
+            case ResidentStep::Kind::kPass: launch_counted(kernel_of(s.pass), a, grid[s.slot], true); break;
+          }
+        });
+      }
     }
     while_device_runs();
     buf_[GDMR_BUF_LOOP].download_bytes(loop, 4 * size_t(GDMR_LOOP_WORDS(n)));
     host_time("host: resident launches + wait", t0);
     if (profiler_) profiler_->collect(profile_);
+  }
+
+  // Batches that can reach at most this many triangles run in one block (launch_block_loop); the launch per pass
+  // costs more than such a pass does. GDMR_CUDA_BLOCK_LOOP_TRIANGLES sets it (0: never), for the tests and the
+  // benchmarks that look for the crossover.
+  static uint64_t block_loop_max_triangles() {
+    const char* e = std::getenv("GDMR_CUDA_BLOCK_LOOP_TRIANGLES");
+    return e && *e ? std::strtoull(e, nullptr, 10) : uint64_t(8192);
+  }
+  // The `n` iterations of a resident batch as one launch of one block (cuda::BlockLoopArgs): the plan of an
+  // iteration as resident_launches gives it, recorded from the first; the epochs advance as the launches' would.
+  void launch_block_loop(uint32_t n) {
+    cuda::BlockLoopArgs b;
+    b.iterations = n;
+    b.epoch_base = epoch_;
+    for (uint32_t i = 0; i < n; ++i) {
+      const uint32_t start = epoch_;
+      resident_launches(args(0).p, [&](const ResidentStep& s, const PassParams& q) {
+        if (i > 0) return;
+        if (b.steps == cuda::kBlockLoopMaxSteps) throw std::logic_error("cuda backend: a resident iteration has too many steps for one block");
+        if (b.steps == 0) {
+          b.a = args(0);
+          b.a.p = q;
+          b.a.p.flags &= ~uint32_t(GDMR_PF_SWAP_WORK);
+        }
+        const bool plan = s.kind == ResidentStep::Kind::kPlan;
+        const Kernel k = plan ? Kernel::kLoopPlan : s.kind == ResidentStep::Kind::kScanTiles ? Kernel::kScanTiles : kernel_of(s.pass);
+        // Steps before the iteration's first new epoch (its first plan step) read no epoch.
+        b.step[b.steps++] = {static_cast<uint8_t>(k), static_cast<uint8_t>(plan ? s.plan : s.slot),
+                             static_cast<uint8_t>((q.flags & GDMR_PF_SWAP_WORK) ? 1 : 0),
+                             static_cast<uint8_t>(q.epoch > start ? q.epoch - start : 0)};
+      });
+      if (i == 0) b.epochs = epoch_ - start;
+    }
+    kernels_in_step_ = "resident_block";
+    if (profiler_) profiler_->begin("resident_block");
+    const cudaError_t err = cuda::launch_resident_block(b);
+    if (err != cudaSuccess) throw CudaError("launching resident_block", err);
+    if (profiler_) profiler_->end();
   }
 
   // With --profile, host-side time of the resident loop and of buffer growth, listed beside the kernels.

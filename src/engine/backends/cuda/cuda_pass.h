@@ -72,6 +72,31 @@ cudaError_t launch(Kernel k, const PassArgs& args);
 // lives on the device (GDMR_PF_RESIDENT) and the kernels' grid-stride loops cover it with a bounded grid.
 cudaError_t launch_grid(Kernel k, const PassArgs& args, unsigned blocks);
 
+// The resident loop of a small mesh in one block (resident_block_kernel, cuda_passes.cu): every pass of every
+// iteration runs in one launch, block-stride, with a barrier between passes, instead of 57 launches an iteration
+// (each a few microseconds of launch and drain, which is all a pass over a few thousand triangles costs). The
+// steps are the host's plan of one iteration (refine/gpu_resident_host.h resident_iteration_steps), each with
+// what resident_launches gives its parameters: the kernel, the plan step or dispatch slot, the crossed work lists
+// of odd flip rounds, and the epoch as an offset from the iteration's first.
+struct BlockLoopStep {
+  uint8_t kernel;  // Kernel
+  uint8_t arg;     // GDMR_PLAN_* for kLoopPlan, else the dispatch slot
+  uint8_t swap;    // GDMR_PF_SWAP_WORK for this pass
+  uint8_t epoch;   // epoch - (the epoch before the iteration's first step)
+};
+inline constexpr uint32_t kBlockLoopMaxSteps = 64;
+struct BlockLoopArgs {
+  PassArgs a;                 // the buffers and the parameters every step shares (flags without SWAP_WORK)
+  uint32_t iterations = 0;    // iterations queued (the loop stops early at a halt, as the launches would idle)
+  uint32_t epoch_base = 0;    // the epoch before iteration 0's first step
+  uint32_t epochs = 0;        // epochs per iteration
+  uint32_t steps = 0;         // entries of step[]
+  BlockLoopStep step[kBlockLoopMaxSteps] = {};
+};
+// Threads of that block (the scan passes' block size, which their shared-memory scans assume).
+inline constexpr unsigned kBlockLoopThreads = 256;
+cudaError_t launch_resident_block(const BlockLoopArgs& args);
+
 // Asks the runtime for every kernel's attributes: fails (cudaErrorNoKernelImageForDevice, typically) when this
 // build holds no code the current device can run, before any pass is attempted.
 cudaError_t probe_kernels();

@@ -28,30 +28,31 @@ __device__ inline u32 warp_sum(u32 x) {
 
 // census.comp: poor and exempt counts, the worst radius-edge ratio and the quality sum in fixed point (integer
 // sums, so the total does not depend on the order threads add). Every thread of a warp reaches the reduction.
+// Triangle t of a census chunk (t may be past the end: every thread of a warp reaches the reduction).
+__device__ void census_item(const DeviceMesh& m, const u32 t) {
+  u32 qfixed = 0u, poor = 0u, exempt = 0u, poor_area = 0u;
+  if (t < m.n) {
+    const TriStatus s = triangle_status(m, t);
+    qfixed = static_cast<u32>(fmax(quality(s.sh), 0.0) * GDMR_QUALITY_SCALE);
+    if (s.status == kTriPoor) {
+      poor = 1u;
+      poor_area = s.bad_area ? 1u : 0u;
+      atomicMax(&m.counters[GDMR_CNT_WORST_RATIO], __float_as_uint(static_cast<float>(sqrt(s.re2))));
+    }
+    if (s.status == kTriExempt) exempt = 1u;
+  }
+  const u32 qsum = warp_sum(qfixed), npoor = warp_sum(poor), nexempt = warp_sum(exempt), narea = warp_sum(poor_area);
+  if ((threadIdx.x & 31u) == 0u) {
+    atomicAdd(&m.counters64[GDMR_CNT_QSUM_LO / 2u], static_cast<u64>(qsum));
+    if (npoor != 0u) atomicAdd(&m.counters[GDMR_CNT_POOR], npoor);
+    if (nexempt != 0u) atomicAdd(&m.counters[GDMR_CNT_EXEMPT], nexempt);
+    if (narea != 0u) atomicAdd(&m.counters[GDMR_CNT_POOR_AREA], narea);
+  }
+}
 __global__ void __launch_bounds__(kBlock) census_kernel(const __grid_constant__ PassArgs args) {
   const DeviceMesh m(args);
   // Grid-stride over whole blocks, so every thread of a warp reaches each reduction.
-  for (u32 base = blockIdx.x * blockDim.x; base < m.n; base += gridDim.x * blockDim.x) {
-    const u32 t = base + threadIdx.x;
-    u32 qfixed = 0u, poor = 0u, exempt = 0u, poor_area = 0u;
-    if (t < m.n) {
-      const TriStatus s = triangle_status(m, t);
-      qfixed = static_cast<u32>(fmax(quality(s.sh), 0.0) * GDMR_QUALITY_SCALE);
-      if (s.status == kTriPoor) {
-        poor = 1u;
-        poor_area = s.bad_area ? 1u : 0u;
-        atomicMax(&m.counters[GDMR_CNT_WORST_RATIO], __float_as_uint(static_cast<float>(sqrt(s.re2))));
-      }
-      if (s.status == kTriExempt) exempt = 1u;
-    }
-    const u32 qsum = warp_sum(qfixed), npoor = warp_sum(poor), nexempt = warp_sum(exempt), narea = warp_sum(poor_area);
-    if ((threadIdx.x & 31u) == 0u) {
-      atomicAdd(&m.counters64[GDMR_CNT_QSUM_LO / 2u], static_cast<u64>(qsum));
-      if (npoor != 0u) atomicAdd(&m.counters[GDMR_CNT_POOR], npoor);
-      if (nexempt != 0u) atomicAdd(&m.counters[GDMR_CNT_EXEMPT], nexempt);
-      if (narea != 0u) atomicAdd(&m.counters[GDMR_CNT_POOR_AREA], narea);
-    }
-  }
+  for (u32 base = blockIdx.x * blockDim.x; base < m.n; base += gridDim.x * blockDim.x) census_item(m, base + threadIdx.x);
 }
 
 // classify_segments.comp: every subsegment whose diametral circle strictly holds the apex of an adjacent triangle
@@ -335,6 +336,63 @@ __global__ void __launch_bounds__(kScanGroup) scan_emit_kernel(const __grid_cons
   for (u32 tile = blockIdx.x; tile < tiles; tile += gridDim.x) scan_emit_tile(m, tile);
 }
 
+// ---- The resident loop of a small mesh in one block (BlockLoopArgs, cuda_pass.h) ----
+
+// One pass over the whole of its slot's count, by this block alone: what the pass's kernel does over its grid.
+template <void (*Item)(const DeviceMesh&, u32)>
+__device__ void block_items(const DeviceMesh& m) {
+  for (u32 t = threadIdx.x; t < m.n; t += blockDim.x) Item(m, t);
+}
+__device__ void block_pass(Kernel k, const DeviceMesh& m) {
+  switch (k) {
+    case Kernel::kCensus:
+      for (u32 base = 0u; base < m.n; base += blockDim.x) census_item(m, base + threadIdx.x);
+      break;
+    case Kernel::kClassifySegments: block_items<classify_segments_item>(m); break;
+    case Kernel::kClassifyTriangles: block_items<classify_triangles_item>(m); break;
+    case Kernel::kInsert: block_items<insert_item>(m); break;
+    case Kernel::kInsertLink: block_items<insert_link_item>(m); break;
+    case Kernel::kFlipMark: block_items<flip_mark_item>(m); break;
+    case Kernel::kFlipApply: block_items<flip_apply_item>(m); break;
+    case Kernel::kFlipLink: block_items<flip_link_item>(m); break;
+    case Kernel::kMisClaim: block_items<mis_claim_item>(m); break;
+    case Kernel::kMisCheck: block_items<mis_check_item>(m); break;
+    case Kernel::kLoopPlan:
+      if (threadIdx.x == 0u) loop_plan(m, m.pc.n);
+      break;
+    case Kernel::kScanReduce:
+      for (u32 tile = 0u; tile < (m.n + GDMR_SCAN_TILE - 1u) / GDMR_SCAN_TILE; ++tile) scan_reduce_tile(m, tile);
+      break;
+    case Kernel::kScanTiles: scan_tiles(m); break;
+    case Kernel::kScanEmit:
+      for (u32 tile = 0u; tile < (m.n + GDMR_SCAN_TILE - 1u) / GDMR_SCAN_TILE; ++tile) scan_emit_tile(m, tile);
+      break;
+    case Kernel::kCount: break;
+  }
+}
+
+// Every step of every queued iteration, a block-wide barrier after each: a barrier makes the block's global
+// writes (and atomics) visible to the whole block, as the end of a kernel does between launches. The loop stops
+// after an iteration that left a halt: the launches after it would find the halt and do nothing.
+__global__ void __launch_bounds__(kBlockLoopThreads, 1) resident_block_kernel(const __grid_constant__ BlockLoopArgs b) {
+  PassArgs a = b.a;
+  const u32 flags = b.a.p.flags;
+  for (u32 i = 0u; i < b.iterations; ++i) {
+    for (u32 k = 0u; k < b.steps; ++k) {
+      const BlockLoopStep s = b.step[k];
+      a.p.epoch = b.epoch_base + i * b.epochs + s.epoch;
+      a.p.flags = s.swap ? (flags | GDMR_PF_SWAP_WORK) : flags;
+      const Kernel kernel = static_cast<Kernel>(s.kernel);
+      if (kernel == Kernel::kLoopPlan) a.p.n = s.arg;
+      else a.p.base = s.arg;
+      const DeviceMesh m(a);
+      block_pass(kernel, m);
+      __syncthreads();
+    }
+    if (static_cast<volatile const u32*>(static_cast<u32*>(a.buf[GDMR_BUF_LOOP]))[GDMR_LOOP_HALT] != GDMR_HALT_NONE) break;
+  }
+}
+
 KernelFn kernel_fn(Kernel k) {
   switch (k) {
     case Kernel::kCensus: return census_kernel;
@@ -393,13 +451,18 @@ cudaError_t launch_grid(Kernel k, const PassArgs& args, unsigned blocks) {
   return cudaGetLastError();
 }
 
+cudaError_t launch_resident_block(const BlockLoopArgs& args) {
+  resident_block_kernel<<<1, kBlockLoopThreads>>>(args);
+  return cudaGetLastError();
+}
+
 cudaError_t probe_kernels() {
+  cudaFuncAttributes attr;
   for (int i = 0; i < static_cast<int>(Kernel::kCount); ++i) {
-    cudaFuncAttributes attr;
     const cudaError_t err = cudaFuncGetAttributes(&attr, reinterpret_cast<const void*>(kernel_fn(static_cast<Kernel>(i))));
     if (err != cudaSuccess) return err;
   }
-  return cudaSuccess;
+  return cudaFuncGetAttributes(&attr, reinterpret_cast<const void*>(resident_block_kernel));
 }
 
 }  // namespace gdmr::cuda
