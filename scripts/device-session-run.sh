@@ -15,7 +15,8 @@
 # GDMR_LARGEST_AREA run, in GDMR_LARGEST_SECONDS, on LARGEST_BACKENDS: the largest mesh a card holds),
 # REPEAT_16M=1 (the 1M/16M pair twice, for the spread), VK_MEMORY=0 (skips bench_vk_memory), VK_VARIANTS_110 (see
 # below), ENV_VARIANTS_110 (see below), SKIP_CROSSOVER=1 (step 3), SKIP_64_256=1, VK_LARGE_DIAG=1 (only the
-# diagnosis of Vulkan at 350M-502M, after the tests).
+# diagnosis of Vulkan at 350M-502M, after the tests), PAPER_BACKENDS / PAPER_MIS (step 4's --backends / --mis),
+# PAPER_ENV_VARIANTS (see step 4).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out="${OUT:-out/device}"
@@ -105,9 +106,17 @@ fi
 done
 if [ "${SKIP_PAPER:-0}" != 1 ]; then
   echo "== paper six q30 $(date -u +%T)"
-  timeout 100 ./.devbin/bench_paper_table --backends vulkan,cuda --mis host,device --stops q30 --min-seconds 0.2 \
-    --csv "$out/paper_q30_device.csv" > "$out/paper_q30_device.md" 2>&1
+  timeout 100 ./.devbin/bench_paper_table --backends "${PAPER_BACKENDS:-vulkan,cuda}" --mis "${PAPER_MIS:-host,device}" \
+    --stops q30 --min-seconds 0.2 --csv "$out/paper_q30_device.csv" > "$out/paper_q30_device.md" 2>&1
   echo "exit $?"; tail -30 "$out/paper_q30_device.md"
+  # PAPER_ENV_VARIANTS="GDMR_CUDA_BLOCK_LOOP_TRIANGLES=0 ...": the same table again once per NAME=VALUE setting.
+  for setting in ${PAPER_ENV_VARIANTS:-}; do
+    echo "== paper six q30, $setting $(date -u +%T)"
+    tag=${setting//[^A-Za-z0-9]/_}
+    (export "$setting"; timeout 60 ./.devbin/bench_paper_table --backends "${PAPER_BACKENDS:-vulkan,cuda}" \
+      --mis "${PAPER_MIS:-host,device}" --stops q30 --min-seconds 0.2 --csv "$out/paper_q30_$tag.csv" > "$out/paper_q30_$tag.md" 2>&1)
+    echo "exit $?"; grep -E "^\| .* q30 " "$out/paper_q30_$tag.md" | cut -d'|' -f2,4,6,10,13,14,15 | head -30
+  done
 fi
 bench lake110 new 100 0.00115
 [ "${SKIP_BASE:-0}" = 1 ] || [ "${SKIP_BASE_110:-0}" = 1 ] || bench lake110 base 100 0.00115
