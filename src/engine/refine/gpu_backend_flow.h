@@ -93,7 +93,6 @@ class GpuBackendFlow : public Api {
   // device; the host reads the state block after each and acts on a halt.
   bool run_resident(uint32_t iterations, uint64_t room, double stop, ResidentBatch& out) override {
     host().step("resident loop", [&] {
-      start_fetch_ahead();
       run_resident_batches(host(), iterations, room, stop, growth_, out,
                            [&](const ResidentCapacity& cap, const std::vector<uint32_t>& init, uint32_t n,
                                uint32_t* loop) { host().resident_batch(cap, init, n, loop); });
@@ -104,15 +103,24 @@ class GpuBackendFlow : public Api {
   uint32_t num_vertices() const override { return nv_; }
 
   // Host work for the time a resident batch runs on the device (each host calls it between the batch's submit and
-  // its wait): the fetch's staging slots, once, where the fetch's host arrays are being readied (gpu_fetch_ahead.h).
+  // its wait): once per load, where the final size is known (an area bound everywhere) and large enough for the
+  // staged fetch, the fetch's staging slots, then its host arrays on a background thread (gpu_fetch_ahead.h says
+  // why in that order). The first batch comes after the presized device arrays were allocated.
   void while_device_runs() {
-    if (slots_readied_ || !fetch_ahead_.started()) return;
-    slots_readied_ = true;
+    if (fetch_ahead_tried_) return;
+    fetch_ahead_tried_ = true;
+    const uint64_t e = growth_.expected_triangles;
+    if (!gpu_fetch_ahead_enabled() || e < resident_presize_min_triangles()) return;
+    // As the presized device arrays (gpu_resident_host.h reserve_resident): 2% over, the vertices by Euler.
+    const uint64_t nt = std::min<uint64_t>(uint64_t(1.02 * double(e)) + 1024, GDMR_MAX_TRIANGLES);
+    const uint64_t nv = std::min<uint64_t>(uint64_t(0.51 * double(e)) + nv_ + 1024, GDMR_NONE - 1);
+    if (nt <= nt_ || gpu_mesh_bytes(nv, nt) < gpu_staged_transfer_min_bytes()) return;
     try {
-      host().staging(gpu_mesh_bytes(fetch_ahead_.vertices(), fetch_ahead_.triangles()));
+      host().staging(gpu_mesh_bytes(nv, nt));
     } catch (const std::exception&) {
       // Not fatal here: the fetch prepares its slots itself, and reports what stops it then.
     }
+    fetch_ahead_.start(static_cast<uint32_t>(nv), static_cast<uint32_t>(nt));
   }
 
   // For the resident loop's host side (refine/gpu_resident_host.h) and gpu_reserve.
@@ -195,26 +203,12 @@ class GpuBackendFlow : public Api {
     }
   }
 
-  // Once per load, when the resident loop starts on a mesh whose final size is known (an area bound everywhere)
-  // and large enough for the staged fetch: the fetch's host arrays, sized for it on a background thread.
-  void start_fetch_ahead() {
-    if (fetch_ahead_tried_) return;
-    fetch_ahead_tried_ = true;
-    const uint64_t e = growth_.expected_triangles;
-    if (!gpu_fetch_ahead_enabled() || e < resident_presize_min_triangles()) return;
-    // As the presized device arrays (gpu_resident_host.h reserve_resident): 2% over, the vertices by Euler.
-    const uint64_t nt = std::min<uint64_t>(uint64_t(1.02 * double(e)) + 1024, GDMR_MAX_TRIANGLES);
-    const uint64_t nv = std::min<uint64_t>(uint64_t(0.51 * double(e)) + nv_ + 1024, GDMR_NONE - 1);
-    if (nt <= nt_ || gpu_mesh_bytes(nv, nt) < gpu_staged_transfer_min_bytes()) return;
-    fetch_ahead_.start(static_cast<uint32_t>(nv), static_cast<uint32_t>(nt), gpu_transfer_threads());
-  }
-
   Params params_;  // the rules' numbers and flags, the same for every pass of a run
   uint32_t nv_ = 0, nt_ = 0, epoch_ = 0, work_count_ = 0;
   bool claims_dirty_ = false;  // mis_claim / win_at hold marks the resident loop must clear first
   ResidentGrowth growth_;      // how fast the mesh grew in the resident loop's last batch
   GpuFetchAhead fetch_ahead_;  // the fetch's host arrays, readied during the resident loop
-  bool fetch_ahead_tried_ = false, slots_readied_ = false;  // this load's readying, started (or found useless)
+  bool fetch_ahead_tried_ = false;  // this load's readying was started (or found useless)
 
  private:
   Host& host() { return static_cast<Host&>(*this); }
@@ -242,7 +236,7 @@ class GpuBackendFlow : public Api {
     claims_dirty_ = Host::kClaimsStartDirty;
     growth_ = ResidentGrowth{};
     fetch_ahead_.drop();
-    fetch_ahead_tried_ = slots_readied_ = false;
+    fetch_ahead_tried_ = false;
     if (const SizeEstimate e = estimate_refined_size(mesh, opt); e.area_bounded) growth_.expected_triangles = e.triangles;
     params_ = Params{};
     set_rule_params(params_, opt);

@@ -4,8 +4,14 @@
 // a page fault and a zero fill per page, 288 ms of the fetch's 640 at 109M triangles on an H100, run 16) and
 // pinning the staging slots (64-94 ms). Both depend only on the mesh's size, and where an area bound holds
 // everywhere that size is known before the first batch (refine/size_estimate.h), while the host has nothing to
-// do but wait for the device. So the flow starts the arrays here, on a background thread, when the resident loop
-// begins, and prepares the slots between a batch's submit and its wait; the fetch then only copies.
+// do but wait for the device. So the flow prepares the slots between the first batch's submit and its wait, then
+// starts the arrays here, on a background thread; the fetch then only copies.
+//
+// The background prefault must not hold up the loop: faulting pages in holds the memory-map lock that every
+// allocation on the main thread (cudaMalloc, pinning) waits for. In 64 MiB pieces on 8 threads, started before
+// the slots were pinned, it cost the loop what it saved the fetch (H100 run 17: 1.43 -> 1.79 s of loop at 109M
+// triangles for 0.54 -> 0.20 s of fetch). Hence the order above, 2 MiB pieces (one huge page: a short hold) and
+// fewer threads: the loop gives it a second or more at the sizes it serves.
 #pragma once
 #include <future>
 
@@ -28,15 +34,18 @@ class GpuFetchAhead {
   GpuFetchAhead& operator=(const GpuFetchAhead&) = delete;
   ~GpuFetchAhead() { drop(); }
 
+  static constexpr unsigned kThreads = 4;
+  static constexpr uintptr_t kPiece = uintptr_t(2) << 20;
+
   // Starts sizing the arrays (gpu_size_mesh_arrays, on `threads` threads besides the caller's, which returns at
   // once). A second start before take() or drop() replaces the first.
-  void start(uint32_t nv, uint32_t nt, unsigned threads) {
+  void start(uint32_t nv, uint32_t nt, unsigned threads = kThreads) {
     drop();
     nv_ = nv;
     nt_ = nt;
     job_ = std::async(std::launch::async, [nv, nt, threads] {
       Mesh m;
-      gpu_size_mesh_arrays(m, nv, nt, threads);
+      gpu_size_mesh_arrays(m, nv, nt, threads, kPiece);
       return m;
     });
   }

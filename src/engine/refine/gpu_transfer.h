@@ -140,13 +140,17 @@ std::pair<char*, size_t> gpu_fresh_storage(std::vector<T, A>& v, size_t n) {
   return {p, n * sizeof(T)};
 }
 
-// Faults in the pages of [p, p + bytes) (allocated, not yet touched) from up to `threads` threads, in 64 MiB
-// pieces: the kernel's page faults and zeroing, all of the first touch, then run in parallel, ahead of the
-// copies. Where the kernel lacks MADV_POPULATE_WRITE (Linux < 5.14) this does nothing and the copies out of the
-// slots (on as many threads) fault the pages in.
-inline void gpu_prefault(std::span<const std::pair<char*, size_t>> ranges, unsigned threads) {
+// Faults in the pages of [p, p + bytes) (allocated, not yet touched) from up to `threads` threads, in pieces of
+// `piece` bytes: the kernel's page faults and zeroing, all of the first touch, then run in parallel, ahead of the
+// copies. Each piece holds the process's memory-map lock (shared) while it is faulted in, and a thread that maps
+// memory (cudaMalloc, vkAllocateMemory, pinning) waits for it: work running beside the prefault wants small pieces
+// (GpuFetchAhead). Where the kernel lacks MADV_POPULATE_WRITE (Linux < 5.14) this does nothing and the copies out
+// of the slots (on as many threads) fault the pages in.
+inline void gpu_prefault(std::span<const std::pair<char*, size_t>> ranges, unsigned threads,
+                         uintptr_t piece = uintptr_t(64) << 20) {
 #if defined(__linux__) && defined(MADV_POPULATE_WRITE)
-  constexpr uintptr_t kPage = 4096, kPiece = uintptr_t(64) << 20;
+  constexpr uintptr_t kPage = 4096;
+  const uintptr_t kPiece = std::max<uintptr_t>(piece, kPage) & ~(kPage - 1);
   struct Piece {
     uintptr_t begin, end;
   };
@@ -162,18 +166,20 @@ inline void gpu_prefault(std::span<const std::pair<char*, size_t>> ranges, unsig
 #else
   (void)ranges;
   (void)threads;
+  (void)piece;
 #endif
 }
 
 // Sizes the fetch's host arrays for `nv` vertices and `nt` triangles: fresh storage for all six, its pages
 // faulted in on `threads` threads. The resizes then only set the sizes: the mesh arrays' allocator leaves the
 // elements uninitialised (core/no_init_allocator.h), since the download overwrites all of them.
-inline void gpu_size_mesh_arrays(Mesh& out, uint32_t nv, uint32_t nt, unsigned threads) {
+inline void gpu_size_mesh_arrays(Mesh& out, uint32_t nv, uint32_t nt, unsigned threads,
+                                 uintptr_t piece = uintptr_t(64) << 20) {
   const size_t n3 = 3 * size_t(nt);
   const std::pair<char*, size_t> ranges[] = {
       gpu_fresh_storage(out.tri_v, n3),   gpu_fresh_storage(out.tri_n, n3),   gpu_fresh_storage(out.tri_seg, n3),
       gpu_fresh_storage(out.points, nv),  gpu_fresh_storage(out.tri_region, nt), gpu_fresh_storage(out.vert_kind, nv)};
-  gpu_prefault(ranges, threads);
+  gpu_prefault(ranges, threads, piece);
   out.tri_v.resize(n3);
   out.tri_n.resize(n3);
   out.tri_seg.resize(n3);

@@ -83,6 +83,7 @@ class CudaBackend final : public GpuBackendFlow<CudaBackend, CudaBackendApi, Pas
                                std::to_string(prop_.minor) + ")");
     }
     if (opt.profile) profiler_ = std::make_unique<CudaProfiler>();
+    block_loop_max_blocks_ = cuda::resident_block_max_blocks();
   }
 
   std::string name() const override { return "cuda (" + device_name() + ")"; }
@@ -112,9 +113,10 @@ class CudaBackend final : public GpuBackendFlow<CudaBackend, CudaBackendApi, Pas
   void create_buffers(const Mesh& mesh, const RefineOptions& opt) {
     for (uint32_t b = 0; b < GDMR_NUM_BUFFERS; ++b) {
       const size_t bytes = kGpuBuffers[b].bytes * gpu_initial_count(b, mesh, opt);
-      // The previous mesh's block serves again when it is at most 1 MiB larger (zeroed: stamps start at epoch 0):
-      // a run of a small domain otherwise spent more in 25 cudaFree / cudaMalloc pairs than in its refinement.
-      if (buf_[b].data() && buf_[b].size() >= bytes && buf_[b].size() - bytes <= (size_t(1) << 20)) {
+      // The previous mesh's block serves again when it is at most twice the size and 64 KiB larger (zeroed:
+      // stamps start at epoch 0): a run of a small domain otherwise spent more in 25 cudaFree / cudaMalloc pairs
+      // than in its refinement. (A larger block would spare a growing run the halts it is tested for.)
+      if (buf_[b].data() && buf_[b].size() >= bytes && buf_[b].size() <= 2 * bytes + (size_t(64) << 10)) {
         buf_[b].fill_zero();
         continue;
       }
@@ -190,7 +192,7 @@ class CudaBackend final : public GpuBackendFlow<CudaBackend, CudaBackendApi, Pas
                                            grid_for(cap.winners, 128),  grid_for(cap.work, 128)};
     const auto t0 = std::chrono::steady_clock::now();
     if (cap.triangles <= block_loop_max_triangles()) {
-      launch_block_loop(n);
+      launch_block_loop(n, cap.triangles);
     } else {
       for (uint32_t i = 0; i < n; ++i) {
         PassArgs a = args(0);
@@ -217,9 +219,16 @@ class CudaBackend final : public GpuBackendFlow<CudaBackend, CudaBackendApi, Pas
     const char* e = std::getenv("GDMR_CUDA_BLOCK_LOOP_TRIANGLES");
     return e && *e ? std::strtoull(e, nullptr, 10) : uint64_t(8192);
   }
-  // The `n` iterations of a resident batch as one launch of one block (cuda::BlockLoopArgs): the plan of an
-  // iteration as resident_launches gives it, recorded from the first; the epochs advance as the launches' would.
-  void launch_block_loop(uint32_t n) {
+  // Blocks for a batch that can reach `triangles`: one per 2048 (GDMR_CUDA_BLOCK_LOOP_BLOCKS sets the count, for
+  // the benchmarks), at most what a cooperative launch may have.
+  unsigned block_loop_blocks(uint64_t triangles) const {
+    const char* e = std::getenv("GDMR_CUDA_BLOCK_LOOP_BLOCKS");
+    const uint64_t want = e && *e ? std::strtoull(e, nullptr, 10) : (triangles + 2047) / 2048;
+    return static_cast<unsigned>(std::clamp<uint64_t>(want, 1, block_loop_max_blocks_));
+  }
+  // The `n` iterations of a resident batch as one launch (cuda::BlockLoopArgs): the plan of an iteration as
+  // resident_launches gives it, recorded from the first; the epochs advance as the launches' would.
+  void launch_block_loop(uint32_t n, uint64_t triangles) {
     cuda::BlockLoopArgs b;
     b.iterations = n;
     b.epoch_base = epoch_;
@@ -244,7 +253,7 @@ class CudaBackend final : public GpuBackendFlow<CudaBackend, CudaBackendApi, Pas
     }
     kernels_in_step_ = "resident_block";
     if (profiler_) profiler_->begin("resident_block");
-    const cudaError_t err = cuda::launch_resident_block(b);
+    const cudaError_t err = cuda::launch_resident_block(b, block_loop_blocks(triangles));
     if (err != cudaSuccess) throw CudaError("launching resident_block", err);
     if (profiler_) profiler_->end();
   }
@@ -295,6 +304,7 @@ class CudaBackend final : public GpuBackendFlow<CudaBackend, CudaBackendApi, Pas
 
   int device_ = 0;
   cudaDeviceProp prop_{};
+  unsigned block_loop_max_blocks_ = 1;  // cuda::resident_block_max_blocks() on this device
   std::unique_ptr<CudaProfiler> profiler_;
   PassProfiles profile_;
   CudaBuffer buf_[GDMR_NUM_BUFFERS];

@@ -72,9 +72,10 @@ cudaError_t launch(Kernel k, const PassArgs& args);
 // lives on the device (GDMR_PF_RESIDENT) and the kernels' grid-stride loops cover it with a bounded grid.
 cudaError_t launch_grid(Kernel k, const PassArgs& args, unsigned blocks);
 
-// The resident loop of a small mesh in one block (resident_block_kernel, cuda_passes.cu): every pass of every
-// iteration runs in one launch, block-stride, with a barrier between passes, instead of 57 launches an iteration
-// (each a few microseconds of launch and drain, which is all a pass over a few thousand triangles costs). The
+// The resident loop of a small mesh in one launch (resident_block_kernel, cuda_passes.cu): every pass of every
+// iteration runs in one launch of a few blocks (one, or a cooperative grid), with a barrier between passes,
+// instead of 57 launches an iteration (each a few microseconds of launch and drain, which is all a pass over a few
+// thousand triangles costs). The
 // steps are the host's plan of one iteration (refine/gpu_resident_host.h resident_iteration_steps), each with
 // what resident_launches gives its parameters: the kernel, the plan step or dispatch slot, the crossed work lists
 // of odd flip rounds, and the epoch as an offset from the iteration's first.
@@ -93,9 +94,13 @@ struct BlockLoopArgs {
   uint32_t steps = 0;         // entries of step[]
   BlockLoopStep step[kBlockLoopMaxSteps] = {};
 };
-// Threads of that block (the scan passes' block size, which their shared-memory scans assume).
+// Threads per block of that launch (the scan passes' block size, which their shared-memory scans assume).
 inline constexpr unsigned kBlockLoopThreads = 256;
-cudaError_t launch_resident_block(const BlockLoopArgs& args);
+// Launches it on `blocks` blocks (more than one: a cooperative launch, at most resident_block_max_blocks()).
+cudaError_t launch_resident_block(const BlockLoopArgs& args, unsigned blocks);
+// The most blocks a cooperative launch of it may have on the current device (all resident at once); 1 where the
+// device has no cooperative launch.
+unsigned resident_block_max_blocks();
 
 // Asks the runtime for every kernel's attributes: fails (cudaErrorNoKernelImageForDevice, typically) when this
 // build holds no code the current device can run, before any pass is attempted.

@@ -3,6 +3,9 @@
 // per item, 128 threads per block, as the shaders' local_size_x. The one departure: classify_triangles does not
 // seed a cavity with the triangle across an edge that has none (the GLSL would read outside the buffer there, on
 // a mesh no valid input produces).
+#include <cooperative_groups.h>
+
+#include <algorithm>
 #include <cstdint>
 
 #include "backends/cuda/cuda_locate.cuh"
@@ -16,6 +19,8 @@
 
 namespace gdmr::cuda {
 namespace {
+
+namespace cg = cooperative_groups;
 
 constexpr u32 kBlock = 128;
 
@@ -336,47 +341,63 @@ __global__ void __launch_bounds__(kScanGroup) scan_emit_kernel(const __grid_cons
   for (u32 tile = blockIdx.x; tile < tiles; tile += gridDim.x) scan_emit_tile(m, tile);
 }
 
-// ---- The resident loop of a small mesh in one block (BlockLoopArgs, cuda_pass.h) ----
+// ---- The resident loop of a small mesh in one launch (BlockLoopArgs, cuda_pass.h) ----
 
-// One pass over the whole of its slot's count, by this block alone: what the pass's kernel does over its grid.
+__device__ inline u32 loop_thread() { return blockIdx.x * blockDim.x + threadIdx.x; }
+__device__ inline u32 loop_threads() { return gridDim.x * blockDim.x; }
+
+// One pass over the whole of its slot's count by this launch's threads: what the pass's kernel does over its grid.
 template <void (*Item)(const DeviceMesh&, u32)>
-__device__ void block_items(const DeviceMesh& m) {
-  for (u32 t = threadIdx.x; t < m.n; t += blockDim.x) Item(m, t);
+__device__ void loop_items(const DeviceMesh& m) {
+  for (u32 t = loop_thread(); t < m.n; t += loop_threads()) Item(m, t);
 }
-__device__ void block_pass(Kernel k, const DeviceMesh& m) {
+__device__ void loop_pass(Kernel k, const DeviceMesh& m) {
+  const u32 tiles = (m.n + GDMR_SCAN_TILE - 1u) / GDMR_SCAN_TILE;
   switch (k) {
-    case Kernel::kCensus:
-      for (u32 base = 0u; base < m.n; base += blockDim.x) census_item(m, base + threadIdx.x);
+    case Kernel::kCensus:  // over whole blocks, as census_kernel: every thread of a warp reaches the reduction
+      for (u32 base = blockIdx.x * blockDim.x; base < m.n; base += loop_threads()) census_item(m, base + threadIdx.x);
       break;
-    case Kernel::kClassifySegments: block_items<classify_segments_item>(m); break;
-    case Kernel::kClassifyTriangles: block_items<classify_triangles_item>(m); break;
-    case Kernel::kInsert: block_items<insert_item>(m); break;
-    case Kernel::kInsertLink: block_items<insert_link_item>(m); break;
-    case Kernel::kFlipMark: block_items<flip_mark_item>(m); break;
-    case Kernel::kFlipApply: block_items<flip_apply_item>(m); break;
-    case Kernel::kFlipLink: block_items<flip_link_item>(m); break;
-    case Kernel::kMisClaim: block_items<mis_claim_item>(m); break;
-    case Kernel::kMisCheck: block_items<mis_check_item>(m); break;
+    case Kernel::kClassifySegments: loop_items<classify_segments_item>(m); break;
+    case Kernel::kClassifyTriangles: loop_items<classify_triangles_item>(m); break;
+    case Kernel::kInsert: loop_items<insert_item>(m); break;
+    case Kernel::kInsertLink: loop_items<insert_link_item>(m); break;
+    case Kernel::kFlipMark: loop_items<flip_mark_item>(m); break;
+    case Kernel::kFlipApply: loop_items<flip_apply_item>(m); break;
+    case Kernel::kFlipLink: loop_items<flip_link_item>(m); break;
+    case Kernel::kMisClaim: loop_items<mis_claim_item>(m); break;
+    case Kernel::kMisCheck: loop_items<mis_check_item>(m); break;
     case Kernel::kLoopPlan:
-      if (threadIdx.x == 0u) loop_plan(m, m.pc.n);
+      if (loop_thread() == 0u) loop_plan(m, m.pc.n);
       break;
     case Kernel::kScanReduce:
-      for (u32 tile = 0u; tile < (m.n + GDMR_SCAN_TILE - 1u) / GDMR_SCAN_TILE; ++tile) scan_reduce_tile(m, tile);
+      for (u32 tile = blockIdx.x; tile < tiles; tile += gridDim.x) scan_reduce_tile(m, tile);
       break;
-    case Kernel::kScanTiles: scan_tiles(m); break;
+    case Kernel::kScanTiles:
+      if (blockIdx.x == 0u) scan_tiles(m);
+      break;
     case Kernel::kScanEmit:
-      for (u32 tile = 0u; tile < (m.n + GDMR_SCAN_TILE - 1u) / GDMR_SCAN_TILE; ++tile) scan_emit_tile(m, tile);
+      for (u32 tile = blockIdx.x; tile < tiles; tile += gridDim.x) scan_emit_tile(m, tile);
       break;
     case Kernel::kCount: break;
   }
 }
 
-// Every step of every queued iteration, a block-wide barrier after each: a barrier makes the block's global
-// writes (and atomics) visible to the whole block, as the end of a kernel does between launches. The loop stops
-// after an iteration that left a halt: the launches after it would find the halt and do nothing.
+// The barrier between two steps: the end of a kernel, between launches. It makes every write and atomic before it
+// visible to every thread after it (a block barrier within one block; a grid barrier, cooperative launch only,
+// across blocks).
+__device__ inline void loop_barrier() {
+  if (gridDim.x == 1u) __syncthreads();
+  else cg::this_grid().sync();
+}
+
+// Every step of every queued iteration, a barrier after each. Two shortcuts, both exact: the flip rounds after
+// an insert or a round that left no work are skipped (each would find an empty work list, and its plan step
+// would write what is already there), and the loop stops after an iteration that left a halt (the launches after it would find the
+// halt and do nothing). Every thread reads the state that decides either after a barrier, so all take it alike.
 __global__ void __launch_bounds__(kBlockLoopThreads, 1) resident_block_kernel(const __grid_constant__ BlockLoopArgs b) {
   PassArgs a = b.a;
   const u32 flags = b.a.p.flags;
+  const volatile u32* loop = static_cast<const u32*>(a.buf[GDMR_BUF_LOOP]);
   for (u32 i = 0u; i < b.iterations; ++i) {
     for (u32 k = 0u; k < b.steps; ++k) {
       const BlockLoopStep s = b.step[k];
@@ -385,11 +406,15 @@ __global__ void __launch_bounds__(kBlockLoopThreads, 1) resident_block_kernel(co
       const Kernel kernel = static_cast<Kernel>(s.kernel);
       if (kernel == Kernel::kLoopPlan) a.p.n = s.arg;
       else a.p.base = s.arg;
-      const DeviceMesh m(a);
-      block_pass(kernel, m);
-      __syncthreads();
+      loop_pass(kernel, DeviceMesh(a));
+      loop_barrier();
+      if (kernel == Kernel::kLoopPlan && (s.arg == GDMR_PLAN_INSERTED || s.arg == GDMR_PLAN_FLIPPED) &&
+          loop[4u * GDMR_SLOT_WORK + 3u] == 0u)
+        while (k + 1u < b.steps && !(b.step[k + 1u].kernel == static_cast<uint8_t>(Kernel::kLoopPlan) &&
+                                     b.step[k + 1u].arg == GDMR_PLAN_END))
+          ++k;  // on to PLAN_END
     }
-    if (static_cast<volatile const u32*>(static_cast<u32*>(a.buf[GDMR_BUF_LOOP]))[GDMR_LOOP_HALT] != GDMR_HALT_NONE) break;
+    if (loop[GDMR_LOOP_HALT] != GDMR_HALT_NONE) break;
   }
 }
 
@@ -451,9 +476,26 @@ cudaError_t launch_grid(Kernel k, const PassArgs& args, unsigned blocks) {
   return cudaGetLastError();
 }
 
-cudaError_t launch_resident_block(const BlockLoopArgs& args) {
-  resident_block_kernel<<<1, kBlockLoopThreads>>>(args);
-  return cudaGetLastError();
+cudaError_t launch_resident_block(const BlockLoopArgs& args, unsigned blocks) {
+  if (blocks <= 1) {
+    resident_block_kernel<<<1, kBlockLoopThreads>>>(args);
+    return cudaGetLastError();
+  }
+  void* params[] = {const_cast<BlockLoopArgs*>(&args)};
+  return cudaLaunchCooperativeKernel(reinterpret_cast<const void*>(resident_block_kernel), dim3(blocks),
+                                     dim3(kBlockLoopThreads), params, 0, 0);
+}
+
+unsigned resident_block_max_blocks() {
+  int device = 0, sms = 0, coop = 0, per_sm = 0;
+  if (cudaGetDevice(&device) != cudaSuccess ||
+      cudaDeviceGetAttribute(&sms, cudaDevAttrMultiProcessorCount, device) != cudaSuccess ||
+      cudaDeviceGetAttribute(&coop, cudaDevAttrCooperativeLaunch, device) != cudaSuccess ||
+      cudaOccupancyMaxActiveBlocksPerMultiprocessor(&per_sm, resident_block_kernel, kBlockLoopThreads, 0) != cudaSuccess) {
+    (void)cudaGetLastError();
+    return 1;
+  }
+  return coop ? static_cast<unsigned>(std::max(1, sms * per_sm)) : 1u;
 }
 
 cudaError_t probe_kernels() {
