@@ -115,12 +115,14 @@ class GpuBackendFlow : public Api {
     const uint64_t nt = std::min<uint64_t>(uint64_t(1.02 * double(e)) + 1024, GDMR_MAX_TRIANGLES);
     const uint64_t nv = std::min<uint64_t>(uint64_t(0.51 * double(e)) + nv_ + 1024, GDMR_NONE - 1);
     if (nt <= nt_ || gpu_mesh_bytes(nv, nt) < gpu_staged_transfer_min_bytes()) return;
+    const auto t0 = std::chrono::steady_clock::now();
     try {
       host().staging(gpu_mesh_bytes(nv, nt));
     } catch (const std::exception&) {
       // Not fatal here: the fetch prepares its slots itself, and reports what stops it then.
     }
     fetch_ahead_.start(static_cast<uint32_t>(nv), static_cast<uint32_t>(nt));
+    host().host_time("host: readying the fetch during a batch (slots, then the arrays' thread started)", t0);
   }
 
   // For the resident loop's host side (refine/gpu_resident_host.h) and gpu_reserve.

@@ -83,7 +83,6 @@ class CudaBackend final : public GpuBackendFlow<CudaBackend, CudaBackendApi, Pas
                                std::to_string(prop_.minor) + ")");
     }
     if (opt.profile) profiler_ = std::make_unique<CudaProfiler>();
-    block_loop_max_blocks_ = cuda::resident_block_max_blocks();
   }
 
   std::string name() const override { return "cuda (" + device_name() + ")"; }
@@ -192,7 +191,7 @@ class CudaBackend final : public GpuBackendFlow<CudaBackend, CudaBackendApi, Pas
                                            grid_for(cap.winners, 128),  grid_for(cap.work, 128)};
     const auto t0 = std::chrono::steady_clock::now();
     if (cap.triangles <= block_loop_max_triangles()) {
-      launch_block_loop(n, cap.triangles);
+      launch_block_loop(n);
     } else {
       for (uint32_t i = 0; i < n; ++i) {
         PassArgs a = args(0);
@@ -219,16 +218,22 @@ class CudaBackend final : public GpuBackendFlow<CudaBackend, CudaBackendApi, Pas
     const char* e = std::getenv("GDMR_CUDA_BLOCK_LOOP_TRIANGLES");
     return e && *e ? std::strtoull(e, nullptr, 10) : uint64_t(8192);
   }
-  // Blocks for a batch that can reach `triangles`: one per 2048 (GDMR_CUDA_BLOCK_LOOP_BLOCKS sets the count, for
-  // the benchmarks), at most what a cooperative launch may have.
-  unsigned block_loop_blocks(uint64_t triangles) const {
+  // The launch's shape: one block of 256 threads. GDMR_CUDA_BLOCK_LOOP_BLOCKS and GDMR_CUDA_BLOCK_LOOP_THREADS
+  // (256 or 1024) set others, for the tests and the benchmarks: a cooperative grid of 5 blocks (a grid barrier
+  // between passes) took the paper's domains 1.3-1.4x as long as one block (H100, run 18).
+  static unsigned block_loop_threads() {
+    const char* e = std::getenv("GDMR_CUDA_BLOCK_LOOP_THREADS");
+    return e && std::strtoul(e, nullptr, 10) == cuda::kBlockLoopWideThreads ? cuda::kBlockLoopWideThreads
+                                                                             : cuda::kBlockLoopThreads;
+  }
+  static unsigned block_loop_blocks(unsigned threads) {
     const char* e = std::getenv("GDMR_CUDA_BLOCK_LOOP_BLOCKS");
-    const uint64_t want = e && *e ? std::strtoull(e, nullptr, 10) : (triangles + 2047) / 2048;
-    return static_cast<unsigned>(std::clamp<uint64_t>(want, 1, block_loop_max_blocks_));
+    const uint64_t want = e && *e ? std::strtoull(e, nullptr, 10) : 1;
+    return want <= 1 ? 1u : static_cast<unsigned>(std::min<uint64_t>(want, cuda::resident_block_max_blocks(threads)));
   }
   // The `n` iterations of a resident batch as one launch (cuda::BlockLoopArgs): the plan of an iteration as
   // resident_launches gives it, recorded from the first; the epochs advance as the launches' would.
-  void launch_block_loop(uint32_t n, uint64_t triangles) {
+  void launch_block_loop(uint32_t n) {
     cuda::BlockLoopArgs b;
     b.iterations = n;
     b.epoch_base = epoch_;
@@ -253,7 +258,8 @@ class CudaBackend final : public GpuBackendFlow<CudaBackend, CudaBackendApi, Pas
     }
     kernels_in_step_ = "resident_block";
     if (profiler_) profiler_->begin("resident_block");
-    const cudaError_t err = cuda::launch_resident_block(b, block_loop_blocks(triangles));
+    const unsigned threads = block_loop_threads();
+    const cudaError_t err = cuda::launch_resident_block(b, block_loop_blocks(threads), threads);
     if (err != cudaSuccess) throw CudaError("launching resident_block", err);
     if (profiler_) profiler_->end();
   }
@@ -304,7 +310,6 @@ class CudaBackend final : public GpuBackendFlow<CudaBackend, CudaBackendApi, Pas
 
   int device_ = 0;
   cudaDeviceProp prop_{};
-  unsigned block_loop_max_blocks_ = 1;  // cuda::resident_block_max_blocks() on this device
   std::unique_ptr<CudaProfiler> profiler_;
   PassProfiles profile_;
   CudaBuffer buf_[GDMR_NUM_BUFFERS];

@@ -127,20 +127,24 @@ __device__ inline ScanPair thread_sums(const DeviceMesh& m, u32 tile, u32 lid, u
   return sum;
 }
 
-// Exclusive prefix sums over the block (every thread calls it); `total` gets the block's sum.
+// The scans' barrier: the block's first kScanGroup threads (named barrier 1). In the scan kernels that is the whole
+// block, as __syncthreads; in the one-launch loop's larger blocks (cuda_passes.cu) only those threads scan.
+__device__ inline void scan_barrier() { asm volatile("bar.sync 1, %0;" ::"n"(kScanGroup) : "memory"); }
+
+// Exclusive prefix sums over the scan group (each of its threads calls it); `total` gets the group's sum.
 __device__ inline ScanPair block_exclusive_scan(ScanPair v, u32 lid, ScanPair& total) {
   __shared__ ScanPair s[kScanGroup];
   s[lid] = v;
-  __syncthreads();
+  scan_barrier();
   for (u32 off = 1u; off < kScanGroup; off <<= 1u) {
     const ScanPair add = lid >= off ? s[lid - off] : ScanPair{0u, 0u};
-    __syncthreads();
+    scan_barrier();
     s[lid] = s[lid] + add;
-    __syncthreads();
+    scan_barrier();
   }
   total = s[kScanGroup - 1u];
   const ScanPair inclusive = s[lid];
-  __syncthreads();
+  scan_barrier();
   return {inclusive.x - v.x, inclusive.y - v.y};
 }
 

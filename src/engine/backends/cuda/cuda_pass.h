@@ -94,13 +94,15 @@ struct BlockLoopArgs {
   uint32_t steps = 0;         // entries of step[]
   BlockLoopStep step[kBlockLoopMaxSteps] = {};
 };
-// Threads per block of that launch (the scan passes' block size, which their shared-memory scans assume).
-inline constexpr unsigned kBlockLoopThreads = 256;
-// Launches it on `blocks` blocks (more than one: a cooperative launch, at most resident_block_max_blocks()).
-cudaError_t launch_resident_block(const BlockLoopArgs& args, unsigned blocks);
-// The most blocks a cooperative launch of it may have on the current device (all resident at once); 1 where the
-// device has no cooperative launch.
-unsigned resident_block_max_blocks();
+// Threads per block of that launch: the scan passes' block size (the scans use that many of a block in any case),
+// or a wide block (more threads over the items, 64 registers each instead of 186).
+inline constexpr unsigned kBlockLoopThreads = 256, kBlockLoopWideThreads = 1024;
+// Launches it on `blocks` blocks of `threads` (more than one block: a cooperative launch, at most
+// resident_block_max_blocks(threads)).
+cudaError_t launch_resident_block(const BlockLoopArgs& args, unsigned blocks, unsigned threads);
+// The most blocks of `threads` a cooperative launch of it may have on the current device (all resident at once);
+// 1 where the device has no cooperative launch.
+unsigned resident_block_max_blocks(unsigned threads);
 
 // Asks the runtime for every kernel's attributes: fails (cudaErrorNoKernelImageForDevice, typically) when this
 // build holds no code the current device can run, before any pass is attempted.

@@ -369,14 +369,17 @@ __device__ void loop_pass(Kernel k, const DeviceMesh& m) {
     case Kernel::kLoopPlan:
       if (loop_thread() == 0u) loop_plan(m, m.pc.n);
       break;
+    // The scans: each block's first kScanGroup threads (their shared-memory scans assume that many).
     case Kernel::kScanReduce:
-      for (u32 tile = blockIdx.x; tile < tiles; tile += gridDim.x) scan_reduce_tile(m, tile);
+      if (threadIdx.x < kScanGroup)
+        for (u32 tile = blockIdx.x; tile < tiles; tile += gridDim.x) scan_reduce_tile(m, tile);
       break;
     case Kernel::kScanTiles:
-      if (blockIdx.x == 0u) scan_tiles(m);
+      if (blockIdx.x == 0u && threadIdx.x < kScanGroup) scan_tiles(m);
       break;
     case Kernel::kScanEmit:
-      for (u32 tile = blockIdx.x; tile < tiles; tile += gridDim.x) scan_emit_tile(m, tile);
+      if (threadIdx.x < kScanGroup)
+        for (u32 tile = blockIdx.x; tile < tiles; tile += gridDim.x) scan_emit_tile(m, tile);
       break;
     case Kernel::kCount: break;
   }
@@ -394,7 +397,8 @@ __device__ inline void loop_barrier() {
 // an insert or a round that left no work are skipped (each would find an empty work list, and its plan step
 // would write what is already there), and the loop stops after an iteration that left a halt (the launches after it would find the
 // halt and do nothing). Every thread reads the state that decides either after a barrier, so all take it alike.
-__global__ void __launch_bounds__(kBlockLoopThreads, 1) resident_block_kernel(const __grid_constant__ BlockLoopArgs b) {
+template <unsigned kThreads>
+__global__ void __launch_bounds__(kThreads, 1) resident_block_kernel(const __grid_constant__ BlockLoopArgs b) {
   PassArgs a = b.a;
   const u32 flags = b.a.p.flags;
   const volatile u32* loop = static_cast<const u32*>(a.buf[GDMR_BUF_LOOP]);
@@ -476,22 +480,31 @@ cudaError_t launch_grid(Kernel k, const PassArgs& args, unsigned blocks) {
   return cudaGetLastError();
 }
 
-cudaError_t launch_resident_block(const BlockLoopArgs& args, unsigned blocks) {
+// The kernel for blocks of `threads` (kBlockLoopThreads or kBlockLoopWideThreads).
+const void* resident_block_fn(unsigned threads) {
+  return threads == kBlockLoopWideThreads ? reinterpret_cast<const void*>(resident_block_kernel<kBlockLoopWideThreads>)
+                                          : reinterpret_cast<const void*>(resident_block_kernel<kBlockLoopThreads>);
+}
+
+cudaError_t launch_resident_block(const BlockLoopArgs& args, unsigned blocks, unsigned threads) {
+  if (threads != kBlockLoopWideThreads) threads = kBlockLoopThreads;
   if (blocks <= 1) {
-    resident_block_kernel<<<1, kBlockLoopThreads>>>(args);
+    if (threads == kBlockLoopWideThreads) resident_block_kernel<kBlockLoopWideThreads><<<1, threads>>>(args);
+    else resident_block_kernel<kBlockLoopThreads><<<1, threads>>>(args);
     return cudaGetLastError();
   }
   void* params[] = {const_cast<BlockLoopArgs*>(&args)};
-  return cudaLaunchCooperativeKernel(reinterpret_cast<const void*>(resident_block_kernel), dim3(blocks),
-                                     dim3(kBlockLoopThreads), params, 0, 0);
+  return cudaLaunchCooperativeKernel(resident_block_fn(threads), dim3(blocks), dim3(threads), params, 0, 0);
 }
 
-unsigned resident_block_max_blocks() {
+unsigned resident_block_max_blocks(unsigned threads) {
+  if (threads != kBlockLoopWideThreads) threads = kBlockLoopThreads;
   int device = 0, sms = 0, coop = 0, per_sm = 0;
   if (cudaGetDevice(&device) != cudaSuccess ||
       cudaDeviceGetAttribute(&sms, cudaDevAttrMultiProcessorCount, device) != cudaSuccess ||
       cudaDeviceGetAttribute(&coop, cudaDevAttrCooperativeLaunch, device) != cudaSuccess ||
-      cudaOccupancyMaxActiveBlocksPerMultiprocessor(&per_sm, resident_block_kernel, kBlockLoopThreads, 0) != cudaSuccess) {
+      cudaOccupancyMaxActiveBlocksPerMultiprocessor(&per_sm, resident_block_fn(threads), static_cast<int>(threads), 0) !=
+          cudaSuccess) {
     (void)cudaGetLastError();
     return 1;
   }
@@ -504,7 +517,8 @@ cudaError_t probe_kernels() {
     const cudaError_t err = cudaFuncGetAttributes(&attr, reinterpret_cast<const void*>(kernel_fn(static_cast<Kernel>(i))));
     if (err != cudaSuccess) return err;
   }
-  return cudaFuncGetAttributes(&attr, reinterpret_cast<const void*>(resident_block_kernel));
+  const cudaError_t err = cudaFuncGetAttributes(&attr, resident_block_fn(kBlockLoopThreads));
+  return err != cudaSuccess ? err : cudaFuncGetAttributes(&attr, resident_block_fn(kBlockLoopWideThreads));
 }
 
 }  // namespace gdmr::cuda
