@@ -4,10 +4,12 @@
 // the chunk count against the slots, and no slot is reused before its copy was waited for.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <numeric>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "refine/gpu_fetch_ahead.h"
@@ -156,6 +158,19 @@ TEST(GpuTransfer, FetchAheadArraysServeAMeshThatFits) {
   EXPECT_TRUE(out.tri_seg == src.tri_seg);
   EXPECT_TRUE(out.tri_region == src.tri_region);
 
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
+  // Paused (as started), the job waits before its first piece; resumed, it finishes.
+  ahead.start(nv, nt, 2);
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  EXPECT_FALSE(ahead.ready()) << "a paused job went on";
+  ahead.resume();
+  for (int k = 0; k < 500 && !ahead.ready(); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_TRUE(ahead.ready()) << "a resumed job did not finish";
+  ahead.pause();
+  Mesh resumed;
+  EXPECT_TRUE(ahead.take(resumed, nv, nt));
+  EXPECT_EQ(resumed.num_triangles(), nt);
+#endif
   // Outgrown: dropped, the mesh as it was.
   Mesh kept = sample_mesh(10, 20);
   ahead.start(nv, nt, 2);

@@ -476,7 +476,8 @@ TEST_P(ResidentRuns, StagedTransfersKeepTheMesh) {
 }
 
 // The fetch's host arrays and staging slots readied while the loop runs (refine/gpu_fetch_ahead.h; for runs whose
-// final size is known and large: GDMR_PRESIZE_MIN_TRIANGLES=0 and GDMR_STAGED_TRANSFER_MIN=0 take this one) give
+// final size is known and large, from the first long batch: GDMR_PRESIZE_MIN_TRIANGLES=0,
+// GDMR_STAGED_TRANSFER_MIN=0 and GDMR_FETCH_AHEAD_AFTER_MS=0 take this one) give
 // the same mesh as the fetch that sizes its arrays itself (GDMR_FETCH_AHEAD=0), and every fetch of a run in the
 // viewer's way (a fetch after each batch: the readied arrays serve the first, the others size their own) too.
 TEST_P(ResidentRuns, FetchReadiedDuringTheLoopKeepsTheMesh) {
@@ -485,6 +486,7 @@ TEST_P(ResidentRuns, FetchReadiedDuringTheLoopKeepsTheMesh) {
   const Outcome& ref = reference("lake_superior_coarse_q30_a2", "lake_superior_coarse", opt);
   ASSERT_EQ(setenv("GDMR_PRESIZE_MIN_TRIANGLES", "0", 1), 0);
   ASSERT_EQ(setenv("GDMR_STAGED_TRANSFER_MIN", "0", 1), 0);
+  ASSERT_EQ(setenv("GDMR_FETCH_AHEAD_AFTER_MS", "0", 1), 0);  // from the first batch on
   for (const char* ahead : {"1", "0"}) {
     ASSERT_EQ(setenv("GDMR_FETCH_AHEAD", ahead, 1), 0);
     const Outcome r = refine(GetParam(), "lake_superior_coarse", opt);
@@ -509,6 +511,7 @@ TEST_P(ResidentRuns, FetchReadiedDuringTheLoopKeepsTheMesh) {
     expect_same_mesh(ref.mesh, seen, "the last of those fetches on " + GetParam());
   }
   unsetenv("GDMR_FETCH_AHEAD");
+  unsetenv("GDMR_FETCH_AHEAD_AFTER_MS");
   unsetenv("GDMR_STAGED_TRANSFER_MIN");
   unsetenv("GDMR_PRESIZE_MIN_TRIANGLES");
 }

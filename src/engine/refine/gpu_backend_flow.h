@@ -95,7 +95,12 @@ class GpuBackendFlow : public Api {
     host().step("resident loop", [&] {
       run_resident_batches(host(), iterations, room, stop, growth_, out,
                            [&](const ResidentCapacity& cap, const std::vector<uint32_t>& init, uint32_t n,
-                               uint32_t* loop) { host().resident_batch(cap, init, n, loop); });
+                               uint32_t* loop) {
+                             const auto t0 = std::chrono::steady_clock::now();
+                             host().resident_batch(cap, init, n, loop);
+                             device_wait_over();
+                             last_batch_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                           });
     });
     return true;
   }
@@ -103,11 +108,18 @@ class GpuBackendFlow : public Api {
   uint32_t num_vertices() const override { return nv_; }
 
   // Host work for the time a resident batch runs on the device (each host calls it between the batch's submit and
-  // its wait): once per load, where the final size is known (an area bound everywhere) and large enough for the
-  // staged fetch, the fetch's staging slots, then its host arrays on a background thread (gpu_fetch_ahead.h says
-  // why in that order). The first batch comes after the presized device arrays were allocated.
+  // its wait), readying the fetch (gpu_fetch_ahead.h) where the final size is known (an area bound everywhere) and
+  // large enough for the staged fetch: once per load, in the first batch that follows one of 50 ms or more (so
+  // that pinning them is hidden: the first batches of a run take a few ms), the staging slots, then the start of
+  // the host arrays' job; in that batch and every later one, the job may work until the wait is over.
   void while_device_runs() {
-    if (fetch_ahead_tried_) return;
+    if (!fetch_ahead_tried_ && last_batch_seconds_ >= gpu_fetch_ahead_after_seconds()) start_fetch_ahead();
+    fetch_ahead_.resume();
+  }
+  // The batch's wait is over: the host may allocate again.
+  void device_wait_over() { fetch_ahead_.pause(); }
+
+  void start_fetch_ahead() {
     fetch_ahead_tried_ = true;
     const uint64_t e = growth_.expected_triangles;
     if (!gpu_fetch_ahead_enabled() || e < resident_presize_min_triangles()) return;
@@ -211,6 +223,7 @@ class GpuBackendFlow : public Api {
   ResidentGrowth growth_;      // how fast the mesh grew in the resident loop's last batch
   GpuFetchAhead fetch_ahead_;  // the fetch's host arrays, readied during the resident loop
   bool fetch_ahead_tried_ = false;  // this load's readying was started (or found useless)
+  double last_batch_seconds_ = 0;   // the wall time of the latest resident batch (its submit to its wait's end)
 
  private:
   Host& host() { return static_cast<Host&>(*this); }
@@ -239,6 +252,7 @@ class GpuBackendFlow : public Api {
     growth_ = ResidentGrowth{};
     fetch_ahead_.drop();
     fetch_ahead_tried_ = false;
+    last_batch_seconds_ = 0;
     if (const SizeEstimate e = estimate_refined_size(mesh, opt); e.area_bounded) growth_.expected_triangles = e.triangles;
     params_ = Params{};
     set_rule_params(params_, opt);

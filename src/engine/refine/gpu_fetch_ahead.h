@@ -4,16 +4,19 @@
 // a page fault and a zero fill per page, 288 ms of the fetch's 640 at 109M triangles on an H100, run 16) and
 // pinning the staging slots (64-94 ms). Both depend only on the mesh's size, and where an area bound holds
 // everywhere that size is known before the first batch (refine/size_estimate.h), while the host has nothing to
-// do but wait for the device. So the flow prepares the slots between the first batch's submit and its wait, then
-// starts the arrays here, on a background thread; the fetch then only copies.
+// do but wait for the device. So the flow pins the slots during a batch long enough to hide it, then sizes the
+// arrays here, on a background thread; the fetch then only copies.
 //
-// The background prefault must not hold up the loop: faulting pages in holds the memory-map lock that every
-// allocation on the main thread (cudaMalloc, pinning) waits for. In 64 MiB pieces on 8 threads, started before
-// the slots were pinned, it cost the loop what it saved the fetch (H100 run 17: 1.43 -> 1.79 s of loop at 109M
-// triangles for 0.54 -> 0.20 s of fetch). Hence the order above, 2 MiB pieces (one huge page: a short hold) and
-// fewer threads: the loop gives it a second or more at the sizes it serves.
+// The background prefault must not hold up the loop. Faulting pages in holds the process's memory-map lock, and
+// every allocation the host makes between batches (cudaMalloc, cudaFree: the pools' growth) waits for it: run
+// free, even in 2 MiB pieces on 4 threads, it took the loop's buffer growth from 13 to 190 ms at 109M triangles
+// (H100, run 19), as much as it saved the fetch. So the job runs only while the flow says the host is waiting for
+// the device (resume() as a batch is submitted, pause() when its wait is over), a piece at a time.
 #pragma once
+#include <condition_variable>
 #include <future>
+#include <memory>
+#include <mutex>
 
 #include "gpu_host.h"
 
@@ -25,40 +28,59 @@ inline bool gpu_fetch_ahead_enabled() {
   return !(e && e[0] == '0' && e[1] == '\0');
 }
 
+// The flow starts the readying in the first batch after one that took at least this long (50 ms;
+// GDMR_FETCH_AHEAD_AFTER_MS sets it: the tests' small meshes have no batch that long on a GPU).
+inline double gpu_fetch_ahead_after_seconds() {
+  const char* e = std::getenv("GDMR_FETCH_AHEAD_AFTER_MS");
+  return e && *e ? std::strtod(e, nullptr) / 1e3 : 0.05;
+}
+
 // The six mesh arrays the fetch writes, sized and faulted in on a background thread for a mesh of up to `nv`
-// vertices and `nt` triangles (an estimate). take() hands them to the fetch when the mesh fits, else drops them.
+// vertices and `nt` triangles (an estimate), while resumed. take() hands them to the fetch when the mesh fits,
+// else drops them.
 class GpuFetchAhead {
  public:
+  static constexpr unsigned kThreads = 4;
+  static constexpr uintptr_t kPiece = uintptr_t(2) << 20;  // one huge page: a short hold of the lock
+
   GpuFetchAhead() = default;
   GpuFetchAhead(const GpuFetchAhead&) = delete;
   GpuFetchAhead& operator=(const GpuFetchAhead&) = delete;
   ~GpuFetchAhead() { drop(); }
 
-  static constexpr unsigned kThreads = 4;
-  static constexpr uintptr_t kPiece = uintptr_t(2) << 20;
-
   // Starts sizing the arrays (gpu_size_mesh_arrays, on `threads` threads besides the caller's, which returns at
-  // once). A second start before take() or drop() replaces the first.
+  // once), paused. A second start before take() or drop() replaces the first.
   void start(uint32_t nv, uint32_t nt, unsigned threads = kThreads) {
     drop();
     nv_ = nv;
     nt_ = nt;
-    job_ = std::async(std::launch::async, [nv, nt, threads] {
+    gate_ = std::make_shared<Gate>();
+    job_ = std::async(std::launch::async, [nv, nt, threads, gate = gate_] {
       Mesh m;
-      gpu_size_mesh_arrays(m, nv, nt, threads, kPiece);
+      gpu_size_mesh_arrays(m, nv, nt, threads, kPiece, [&gate] { gate->pass(); });
       return m;
     });
   }
   bool started() const { return job_.valid(); }
+  // The job has finished (arrays sized, or failed).
+  bool ready() const { return job_.valid() && job_.wait_for(std::chrono::seconds(0)) == std::future_status::ready; }
   uint32_t vertices() const { return nv_; }
   uint32_t triangles() const { return nt_; }
+  // The job may work (the host is waiting for the device) / must stop after its current piece.
+  void resume() {
+    if (gate_) gate_->set(true);
+  }
+  void pause() {
+    if (gate_) gate_->set(false);
+  }
 
-  // Waits for the arrays; when they hold `nv` vertices and `nt` triangles, moves them into `out` at exactly those
-  // sizes (elements uninitialised, pages already faulted in) and returns true. Otherwise (the mesh outgrew the
-  // estimate, or sizing failed: out of memory) drops them, leaves `out` as it was and returns false: the fetch
-  // sizes its arrays itself.
+  // Lets the job finish and waits for it; when the arrays hold `nv` vertices and `nt` triangles, moves them into
+  // `out` at exactly those sizes (elements uninitialised, pages already faulted in) and returns true. Otherwise
+  // (the mesh outgrew the estimate, or sizing failed: out of memory) drops them, leaves `out` as it was and
+  // returns false: the fetch sizes its arrays itself.
   bool take(Mesh& out, uint32_t nv, uint32_t nt) {
     if (!job_.valid()) return false;
+    resume();
     Mesh m;
     try {
       m = job_.get();
@@ -81,9 +103,10 @@ class GpuFetchAhead {
     out.tri_region.swap(m.tri_region);
     return true;
   }
-  // Waits for a running job and frees what it made.
+  // Lets a running job finish, waits for it and frees what it made.
   void drop() noexcept {
     if (!job_.valid()) return;
+    resume();
     try {
       (void)job_.get();
     } catch (...) {
@@ -91,7 +114,25 @@ class GpuFetchAhead {
   }
 
  private:
+  // Open or shut; the job's threads pass it before each piece.
+  struct Gate {
+    std::mutex m;
+    std::condition_variable cv;
+    bool open = false;
+    void set(bool o) {
+      {
+        std::lock_guard<std::mutex> lock(m);
+        open = o;
+      }
+      if (o) cv.notify_all();
+    }
+    void pass() {
+      std::unique_lock<std::mutex> lock(m);
+      cv.wait(lock, [this] { return open; });
+    }
+  };
   std::future<Mesh> job_;
+  std::shared_ptr<Gate> gate_;
   uint32_t nv_ = 0, nt_ = 0;
 };
 

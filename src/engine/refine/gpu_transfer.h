@@ -146,8 +146,9 @@ std::pair<char*, size_t> gpu_fresh_storage(std::vector<T, A>& v, size_t n) {
 // memory (cudaMalloc, vkAllocateMemory, pinning) waits for it: work running beside the prefault wants small pieces
 // (GpuFetchAhead). Where the kernel lacks MADV_POPULATE_WRITE (Linux < 5.14) this does nothing and the copies out
 // of the slots (on as many threads) fault the pages in.
+// `gate`, where given, is called before each piece (it may block: GpuFetchAhead's pause).
 inline void gpu_prefault(std::span<const std::pair<char*, size_t>> ranges, unsigned threads,
-                         uintptr_t piece = uintptr_t(64) << 20) {
+                         uintptr_t piece = uintptr_t(64) << 20, const std::function<void()>& gate = {}) {
 #if defined(__linux__) && defined(MADV_POPULATE_WRITE)
   constexpr uintptr_t kPage = 4096;
   const uintptr_t kPiece = std::max<uintptr_t>(piece, kPage) & ~(kPage - 1);
@@ -161,12 +162,14 @@ inline void gpu_prefault(std::span<const std::pair<char*, size_t>> ranges, unsig
     for (uintptr_t b = begin; b < end; b += kPiece) pieces.push_back({b, std::min(end, b + kPiece)});
   }
   gpu_parallel_for(pieces.size(), threads, [&](size_t k) {
+    if (gate) gate();
     (void)madvise(reinterpret_cast<void*>(pieces[k].begin), pieces[k].end - pieces[k].begin, MADV_POPULATE_WRITE);
   });
 #else
   (void)ranges;
   (void)threads;
   (void)piece;
+  (void)gate;
 #endif
 }
 
@@ -174,12 +177,12 @@ inline void gpu_prefault(std::span<const std::pair<char*, size_t>> ranges, unsig
 // faulted in on `threads` threads. The resizes then only set the sizes: the mesh arrays' allocator leaves the
 // elements uninitialised (core/no_init_allocator.h), since the download overwrites all of them.
 inline void gpu_size_mesh_arrays(Mesh& out, uint32_t nv, uint32_t nt, unsigned threads,
-                                 uintptr_t piece = uintptr_t(64) << 20) {
+                                 uintptr_t piece = uintptr_t(64) << 20, const std::function<void()>& gate = {}) {
   const size_t n3 = 3 * size_t(nt);
   const std::pair<char*, size_t> ranges[] = {
       gpu_fresh_storage(out.tri_v, n3),   gpu_fresh_storage(out.tri_n, n3),   gpu_fresh_storage(out.tri_seg, n3),
       gpu_fresh_storage(out.points, nv),  gpu_fresh_storage(out.tri_region, nt), gpu_fresh_storage(out.vert_kind, nv)};
-  gpu_prefault(ranges, threads, piece);
+  gpu_prefault(ranges, threads, piece, gate);
   out.tri_v.resize(n3);
   out.tri_n.resize(n3);
   out.tri_seg.resize(n3);
