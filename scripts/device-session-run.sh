@@ -16,7 +16,7 @@
 # REPEAT_16M=1 (the 1M/16M pair twice, for the spread), VK_MEMORY=0 (skips bench_vk_memory), VK_VARIANTS_110 (see
 # below), ENV_VARIANTS_110 (see below), SKIP_CROSSOVER=1 (step 3), SKIP_64_256=1, VK_LARGE_DIAG=1 (only the
 # diagnosis of Vulkan at 350M-502M, after the tests), PAPER_BACKENDS / PAPER_MIS (step 4's --backends / --mis),
-# PAPER_ENV_VARIANTS (see step 4).
+# PAPER_ENV_VARIANTS (see step 4), EXTRA_AREAS (more Lake Superior sizes after step 2, with the baseline).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out="${OUT:-out/device}"
@@ -91,6 +91,13 @@ bench lake_1m_16m new 70 0.125 0.0079
 if [ "${REPEAT_16M:-0}" = 1 ]; then  # a second pair, for the run-to-run spread
   bench lake_1m_16m_again new 70 0.125 0.0079
   [ "${SKIP_BASE:-0}" = 1 ] || bench lake_1m_16m_again base 70 0.125 0.0079
+fi
+# EXTRA_AREAS="0.005 ...": more sizes (Lake Superior -a), this build then the baseline.
+if [ -n "${EXTRA_AREAS:-}" ]; then
+  # shellcheck disable=SC2086  # several areas, space-separated
+  bench lake_extra new 80 $EXTRA_AREAS
+  # shellcheck disable=SC2086
+  [ "${SKIP_BASE:-0}" = 1 ] || bench lake_extra base 80 $EXTRA_AREAS
 fi
 [ "${VS_FIRST:-0}" = 1 ] && vs_triangle
 [ "${SKIP_CROSSOVER:-0}" = 1 ] || echo "== crossover: the CLI end to end (device creation included), wall seconds $(date -u +%T)"
