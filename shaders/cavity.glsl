@@ -58,15 +58,15 @@ void add_rings(uint rings) {
 
 /* Appends a candidate with the current footprint. */
 void emit_candidate(dvec2 p, double priority, uint kind, uint loc, uint where_, uint source, uint segment) {
-  uint idx = atomicAdd(g_counters.v[GDMR_CNT_CANDS], 1u);
-  uint fpb = atomicAdd(g_counters.v[GDMR_CNT_FOOTPRINT], g_fp_count);
+  uint idx = atomicAdd(at_u(g_counters, GDMR_CNT_CANDS).v[0], 1u);
+  uint fpb = atomicAdd(at_u(g_counters, GDMR_CNT_FOOTPRINT).v[0], g_fp_count);
   if (idx >= pc.cand_capacity || fpb + g_fp_count > pc.fp_capacity) {
-    atomicOr(g_counters.v[GDMR_CNT_OVERFLOW], 1u);
+    atomicOr(at_u(g_counters, GDMR_CNT_OVERFLOW).v[0], 1u);
     return;
   }
   uint new_triangles = (loc == GDMR_LOC_ON_EDGE && e_twin(where_) == GDMR_NONE) ? 1u : 2u;
-  g_cands.v[idx] = GpuCandidate(p.x, p.y, priority, kind, loc, where_, source, segment, fpb, g_fp_count, new_triangles);
-  for (uint k = 0u; k < g_fp_count; ++k) g_footprint.v[fpb + k] = g_fp[k];
+  at_c(g_cands, idx).v[0] = GpuCandidate(p.x, p.y, priority, kind, loc, where_, source, segment, fpb, g_fp_count, new_triangles);
+  for (uint k = 0u; k < g_fp_count; ++k) at_u(g_footprint, fpb + k).v[0] = g_fp[k];
 }
 
 /* Whether splitting edge e at p keeps every new triangle counter-clockwise: a rounded split point of an edge only
@@ -85,7 +85,7 @@ bool split_keeps_orientation(uint e, dvec2 p) {
 void emit_split(uint e) {
   if (!splittable(e)) return;
   uint key = e_canon(e);
-  if (atomicExchange(g_edge_claim.v[key], pc.epoch) == pc.epoch) return;
+  if (atomicExchange(at_u(g_edge_claim, key).v[0], pc.epoch) == pc.epoch) return;
   uint a = e_org(key), b = e_dst(key), s = e_seg(key);
   dvec2 p = split_point(key);
   if (p == P(a) || p == P(b)) return;  /* below floating-point resolution */

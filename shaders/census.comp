@@ -22,16 +22,16 @@ void main() {
     if (s.status == TRI_POOR) {
       poor = 1u;
       poor_area = s.bad_area ? 1u : 0u;
-      atomicMax(g_counters.v[GDMR_CNT_WORST_RATIO], floatBitsToUint(float(sqrt(s.re2))));
+      atomicMax(at_u(g_counters, GDMR_CNT_WORST_RATIO).v[0], floatBitsToUint(float(sqrt(s.re2))));
     }
     if (s.status == TRI_EXEMPT) exempt = 1u;
   }
   uint qsum = subgroupAdd(qfixed), npoor = subgroupAdd(poor), nexempt = subgroupAdd(exempt);
   uint narea = subgroupAdd(poor_area);
   if (subgroupElect()) {
-    atomicAdd(g_counters64.v[GDMR_CNT_QSUM_LO / 2u], uint64_t(qsum));
-    if (npoor != 0u) atomicAdd(g_counters.v[GDMR_CNT_POOR], npoor);
-    if (nexempt != 0u) atomicAdd(g_counters.v[GDMR_CNT_EXEMPT], nexempt);
-    if (narea != 0u) atomicAdd(g_counters.v[GDMR_CNT_POOR_AREA], narea);
+    atomicAdd(at_u64(g_counters64, GDMR_CNT_QSUM_LO / 2u).v[0], uint64_t(qsum));
+    if (npoor != 0u) atomicAdd(at_u(g_counters, GDMR_CNT_POOR).v[0], npoor);
+    if (nexempt != 0u) atomicAdd(at_u(g_counters, GDMR_CNT_EXEMPT).v[0], nexempt);
+    if (narea != 0u) atomicAdd(at_u(g_counters, GDMR_CNT_POOR_AREA).v[0], narea);
   }
 }

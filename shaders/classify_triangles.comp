@@ -32,7 +32,7 @@ void main() {
   if (kind == LOC_LOST || kind == LOC_ON_VERTEX) return;
   if (kind == LOC_BLOCKED || (kind == LOC_ON_EDGE && e_seg(where_) != GDMR_NONE)) {
     /* The point lies beyond (or on) a subsegment: split that instead. */
-    atomicAdd(g_counters.v[GDMR_CNT_REJECTED], 1u);
+    atomicAdd(at_u(g_counters, GDMR_CNT_REJECTED).v[0], 1u);
     emit_split(where_);
     return;
   }
@@ -49,7 +49,7 @@ void main() {
     grow_cavity(cc, where_, GDMR_NONE, lens);
   }
   if (g_encroached != GDMR_NONE) {
-    atomicAdd(g_counters.v[GDMR_CNT_REJECTED], 1u);
+    atomicAdd(at_u(g_counters, GDMR_CNT_REJECTED).v[0], 1u);
     emit_split(g_encroached);
     return;
   }

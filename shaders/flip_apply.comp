@@ -12,7 +12,7 @@ void main() {
   bind_buffers();
   uint k = gl_GlobalInvocationID.x;
   if (k >= pass_n()) return;
-  uint key = g_work_flag.v[k];
+  uint key = at_u(g_work_flag, k).v[0];
   if (key == GDMR_NONE) return;
   uint t = e_tri(key);
   uint64_t want = (uint64_t(pc.epoch) << 32) | uint64_t(~key);
@@ -20,18 +20,18 @@ void main() {
    * hold an edge twice), another invocation may be rewriting t: its neighbour slots may hold anything, even
    * GDMR_NONE, so the twin is read only after both tests. The copy test stamps g_edge_claim, not g_tri_mark: a
    * triangle stamped in g_tri_mark must really be rewritten (the link pass trusts its g_forward entries). */
-  if (g_flip_claim.v[t] != want || atomicExchange(g_edge_claim.v[key], pc.epoch) == pc.epoch) {
-    g_work_flag.v[k] = GDMR_NONE;
+  if (at_u64(g_flip_claim, t).v[0] != want || atomicExchange(at_u(g_edge_claim, key).v[0], pc.epoch) == pc.epoch) {
+    at_u(g_work_flag, k).v[0] = GDMR_NONE;
     return;
   }
   uint u_ref = e_twin(key);
   uint u = e_tri(u_ref);
-  if (g_flip_claim.v[u] != want) {
-    g_work_flag.v[k] = GDMR_NONE;
+  if (at_u64(g_flip_claim, u).v[0] != want) {
+    at_u(g_work_flag, k).v[0] = GDMR_NONE;
     return;
   }
-  g_tri_mark.v[t] = pc.epoch;
-  g_tri_mark.v[u] = pc.epoch;
+  at_u(g_tri_mark, t).v[0] = pc.epoch;
+  at_u(g_tri_mark, u).v[0] = pc.epoch;
   uint i = e_idx(key), j = e_idx(u_ref);
   Tri o = read_rotated(t, i);  /* (a, b, c) */
   Tri q = read_rotated(u, j);  /* (b, a, d) */
@@ -42,10 +42,10 @@ void main() {
   set_edge_raw(GDMR_EDGE_REF(u, 0u), q.n2, q.s2);
   set_edge_raw(GDMR_EDGE_REF(u, 1u), o.n1, o.s1);
   link_inner(GDMR_EDGE_REF(t, 2u), GDMR_EDGE_REF(u, 2u), GDMR_NONE);
-  g_forward.v[GDMR_EDGE_REF(t, (i + 1u) % 3u)] = GDMR_EDGE_REF(u, 1u);
-  g_forward.v[GDMR_EDGE_REF(t, (i + 2u) % 3u)] = GDMR_EDGE_REF(t, 0u);
-  g_forward.v[GDMR_EDGE_REF(u, (j + 1u) % 3u)] = GDMR_EDGE_REF(t, 1u);
-  g_forward.v[GDMR_EDGE_REF(u, (j + 2u) % 3u)] = GDMR_EDGE_REF(u, 0u);
-  atomicAdd(g_counters.v[GDMR_CNT_FLIPS], 1u);
-  g_work_flag.v[k] = t;  /* flip_link needs the rewritten pair: t, and u across t's edge 2 */
+  at_u(g_forward, GDMR_EDGE_REF(t, (i + 1u) % 3u)).v[0] = GDMR_EDGE_REF(u, 1u);
+  at_u(g_forward, GDMR_EDGE_REF(t, (i + 2u) % 3u)).v[0] = GDMR_EDGE_REF(t, 0u);
+  at_u(g_forward, GDMR_EDGE_REF(u, (j + 1u) % 3u)).v[0] = GDMR_EDGE_REF(t, 1u);
+  at_u(g_forward, GDMR_EDGE_REF(u, (j + 2u) % 3u)).v[0] = GDMR_EDGE_REF(u, 0u);
+  atomicAdd(at_u(g_counters, GDMR_CNT_FLIPS).v[0], 1u);
+  at_u(g_work_flag, k).v[0] = t;  /* flip_link needs the rewritten pair: t, and u across t's edge 2 */
 }

@@ -13,17 +13,17 @@ void main() {
   bind_buffers();
   uint k = gl_GlobalInvocationID.x;
   if (k >= pass_n()) return;
-  uint e = g_work_in.v[k];
+  uint e = at_u(g_work_in, k).v[0];
   uint flag = GDMR_NONE;
   uint tw = e_twin(e);
   if (tw != GDMR_NONE && e_seg(e) == GDMR_NONE &&
       incircle(P(e_org(e)), P(e_dst(e)), P(e_apex(e)), P(e_apex(tw))) > 0) {
     uint key = min(e, tw);
     uint64_t claim = (uint64_t(pc.epoch) << 32) | uint64_t(~key);
-    atomicMax(g_flip_claim.v[e_tri(e)], claim);
-    atomicMax(g_flip_claim.v[e_tri(tw)], claim);
-    atomicAdd(g_counters.v[GDMR_CNT_FLIPPABLE], 1u);
+    atomicMax(at_u64(g_flip_claim, e_tri(e)).v[0], claim);
+    atomicMax(at_u64(g_flip_claim, e_tri(tw)).v[0], claim);
+    atomicAdd(at_u(g_counters, GDMR_CNT_FLIPPABLE).v[0], 1u);
     flag = key;
   }
-  g_work_flag.v[k] = flag;
+  at_u(g_work_flag, k).v[0] = flag;
 }

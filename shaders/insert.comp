@@ -13,16 +13,16 @@ void main() {
   bind_buffers();
   uint w = gl_GlobalInvocationID.x;
   if (w >= pass_n()) return;
-  GpuCandidate c = g_cands.v[g_winners.v[4u * w]];
-  uint p = g_winners.v[4u * w + 1u], nt = g_winners.v[4u * w + 2u];
-  g_points.v[p] = dvec2(c.px, c.py);
+  GpuCandidate c = at_c(g_cands, at_u(g_winners, 4u * w).v[0]).v[0];
+  uint p = at_u(g_winners, 4u * w + 1u).v[0], nt = at_u(g_winners, 4u * w + 2u).v[0];
+  at_d2(g_points, p).v[0] = dvec2(c.px, c.py);
   if (c.loc == GDMR_LOC_IN_TRIANGLE) {
     uint t = c.where, t1 = nt, t2 = nt + 1u;
     Tri o = read_rotated(t, 0u);
-    uint r = g_tri_region.v[t];
-    g_vert_kind.v[p] = GDMR_VERT_FREE;
-    g_tri_region.v[t1] = r;
-    g_tri_region.v[t2] = r;
+    uint r = at_u(g_tri_region, t).v[0];
+    at_u(g_vert_kind, p).v[0] = GDMR_VERT_FREE;
+    at_u(g_tri_region, t1).v[0] = r;
+    at_u(g_tri_region, t2).v[0] = r;
     set_tri(t, o.v0, o.v1, p);
     set_tri(t1, o.v1, o.v2, p);
     set_tri(t2, o.v2, o.v0, p);
@@ -32,10 +32,10 @@ void main() {
     link_inner(GDMR_EDGE_REF(t, 1u), GDMR_EDGE_REF(t1, 2u), GDMR_NONE);
     link_inner(GDMR_EDGE_REF(t1, 1u), GDMR_EDGE_REF(t2, 2u), GDMR_NONE);
     link_inner(GDMR_EDGE_REF(t2, 1u), GDMR_EDGE_REF(t, 2u), GDMR_NONE);
-    g_forward.v[GDMR_EDGE_REF(t, 0u)] = GDMR_EDGE_REF(t, 0u);
-    g_forward.v[GDMR_EDGE_REF(t, 1u)] = GDMR_EDGE_REF(t1, 0u);
-    g_forward.v[GDMR_EDGE_REF(t, 2u)] = GDMR_EDGE_REF(t2, 0u);
-    g_tri_mark.v[t] = pc.epoch;
+    at_u(g_forward, GDMR_EDGE_REF(t, 0u)).v[0] = GDMR_EDGE_REF(t, 0u);
+    at_u(g_forward, GDMR_EDGE_REF(t, 1u)).v[0] = GDMR_EDGE_REF(t1, 0u);
+    at_u(g_forward, GDMR_EDGE_REF(t, 2u)).v[0] = GDMR_EDGE_REF(t2, 0u);
+    at_u(g_tri_mark, t).v[0] = pc.epoch;
     return;
   }
   /* On an edge: t = (a, b, c) with the split edge a->b as local edge 0; u = (b, a, d) across it, if any. */
@@ -43,16 +43,16 @@ void main() {
   uint t = e_tri(e), i = e_idx(e), u_ref = e_twin(e);
   Tri o = read_rotated(t, i);
   uint seg = o.s0, t1 = nt;
-  g_vert_kind.v[p] = seg == GDMR_NONE ? GDMR_VERT_FREE : seg;
-  g_tri_region.v[t1] = g_tri_region.v[t];
+  at_u(g_vert_kind, p).v[0] = seg == GDMR_NONE ? GDMR_VERT_FREE : seg;
+  at_u(g_tri_region, t1).v[0] = at_u(g_tri_region, t).v[0];
   set_tri(t, o.v0, p, o.v2);
   set_tri(t1, p, o.v1, o.v2);
   set_edge_raw(GDMR_EDGE_REF(t, 2u), o.n2, o.s2);
   set_edge_raw(GDMR_EDGE_REF(t1, 1u), o.n1, o.s1);
   link_inner(GDMR_EDGE_REF(t, 1u), GDMR_EDGE_REF(t1, 2u), GDMR_NONE);
-  g_forward.v[GDMR_EDGE_REF(t, (i + 1u) % 3u)] = GDMR_EDGE_REF(t1, 1u);
-  g_forward.v[GDMR_EDGE_REF(t, (i + 2u) % 3u)] = GDMR_EDGE_REF(t, 2u);
-  g_tri_mark.v[t] = pc.epoch;
+  at_u(g_forward, GDMR_EDGE_REF(t, (i + 1u) % 3u)).v[0] = GDMR_EDGE_REF(t1, 1u);
+  at_u(g_forward, GDMR_EDGE_REF(t, (i + 2u) % 3u)).v[0] = GDMR_EDGE_REF(t, 2u);
+  at_u(g_tri_mark, t).v[0] = pc.epoch;
   if (u_ref == GDMR_NONE) {
     set_edge_raw(GDMR_EDGE_REF(t, 0u), GDMR_NONE, seg);
     set_edge_raw(GDMR_EDGE_REF(t1, 0u), GDMR_NONE, seg);
@@ -60,7 +60,7 @@ void main() {
   }
   uint u = e_tri(u_ref), j = e_idx(u_ref), u1 = nt + 1u;
   Tri q = read_rotated(u, j);
-  g_tri_region.v[u1] = g_tri_region.v[u];
+  at_u(g_tri_region, u1).v[0] = at_u(g_tri_region, u).v[0];
   set_tri(u, q.v0, p, q.v2);
   set_tri(u1, p, q.v1, q.v2);
   set_edge_raw(GDMR_EDGE_REF(u, 2u), q.n2, q.s2);
@@ -68,7 +68,7 @@ void main() {
   link_inner(GDMR_EDGE_REF(u, 1u), GDMR_EDGE_REF(u1, 2u), GDMR_NONE);
   link_inner(GDMR_EDGE_REF(t, 0u), GDMR_EDGE_REF(u1, 0u), seg);
   link_inner(GDMR_EDGE_REF(t1, 0u), GDMR_EDGE_REF(u, 0u), seg);
-  g_forward.v[GDMR_EDGE_REF(u, (j + 1u) % 3u)] = GDMR_EDGE_REF(u1, 1u);
-  g_forward.v[GDMR_EDGE_REF(u, (j + 2u) % 3u)] = GDMR_EDGE_REF(u, 2u);
-  g_tri_mark.v[u] = pc.epoch;
+  at_u(g_forward, GDMR_EDGE_REF(u, (j + 1u) % 3u)).v[0] = GDMR_EDGE_REF(u1, 1u);
+  at_u(g_forward, GDMR_EDGE_REF(u, (j + 2u) % 3u)).v[0] = GDMR_EDGE_REF(u, 2u);
+  at_u(g_tri_mark, u).v[0] = pc.epoch;
 }

@@ -11,8 +11,8 @@ void main() {
   bind_buffers();
   uint w = gl_GlobalInvocationID.x;
   if (w >= pass_n()) return;
-  GpuCandidate c = g_cands.v[g_winners.v[4u * w]];
-  uint nt = g_winners.v[4u * w + 2u];
+  GpuCandidate c = at_c(g_cands, at_u(g_winners, 4u * w).v[0]).v[0];
+  uint nt = at_u(g_winners, 4u * w + 2u).v[0];
   if (c.loc == GDMR_LOC_IN_TRIANGLE) {
     uint t = c.where;
     uint outer[3] = uint[3](GDMR_EDGE_REF(t, 0u), GDMR_EDGE_REF(nt, 0u), GDMR_EDGE_REF(nt + 1u, 0u));
@@ -23,7 +23,7 @@ void main() {
     return;
   }
   uint t = e_tri(c.where), t1 = nt;
-  bool has_u = g_tri_n.v[3u * t] != GDMR_NONE;  /* edge 0 of t is now a->p, twin of u1's p->a */
+  bool has_u = at_u(g_tri_n, 3u * t).v[0] != GDMR_NONE;  /* edge 0 of t is now a->p, twin of u1's p->a */
   link_outer_edge(GDMR_EDGE_REF(t, 2u));
   link_outer_edge(GDMR_EDGE_REF(t1, 1u));
   work_push(GDMR_EDGE_REF(t, 2u));
@@ -31,7 +31,7 @@ void main() {
   work_push(GDMR_EDGE_REF(t, 0u));
   work_push(GDMR_EDGE_REF(t1, 0u));
   if (!has_u) return;
-  uint u = e_tri(g_tri_n.v[3u * t1]), u1 = nt + 1u;  /* t1's p->b is twinned with u's b->p */
+  uint u = e_tri(at_u(g_tri_n, 3u * t1).v[0]), u1 = nt + 1u;  /* t1's p->b is twinned with u's b->p */
   link_outer_edge(GDMR_EDGE_REF(u, 2u));
   link_outer_edge(GDMR_EDGE_REF(u1, 1u));
   work_push(GDMR_EDGE_REF(u, 2u));

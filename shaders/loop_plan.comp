@@ -10,9 +10,9 @@
 
 layout(local_size_x = 1) in;
 
-uint counter(uint c) { return g_counters.v[c]; }
+uint counter(uint c) { return at_u(g_counters, c).v[0]; }
 void clear_counters() {
-  for (uint c = 0u; c < GDMR_NUM_COUNTERS; ++c) g_counters.v[c] = 0u;
+  for (uint c = 0u; c < GDMR_NUM_COUNTERS; ++c) at_u(g_counters, c).v[0] = 0u;
 }
 /* The flip work list: never more than the capacity the host gave (a flip queues 4 edges, a winner at most 6, and
  * both bounds are checked before inserting), so an overflow here is a bug and stops the loop. */
@@ -81,7 +81,7 @@ void main() {
     uint nt_new = loop_get(GDMR_LOOP_NEED_TRIS);
     if (loop_get(GDMR_LOOP_CAPPED) != 0u) {
       nt_new = nt;
-      if (w > 0u) nt_new = g_winners.v[4u * (w - 1u) + 2u] + g_cands.v[g_winners.v[4u * (w - 1u)]].new_triangles;
+      if (w > 0u) nt_new = at_u(g_winners, 4u * (w - 1u) + 2u).v[0] + at_c(g_cands, at_u(g_winners, 4u * (w - 1u)).v[0]).v[0].new_triangles;
     }
     stat_set(GDMR_STAT_WINNERS, w);
     loop_set(GDMR_LOOP_NT, nt_new);
@@ -105,7 +105,7 @@ void main() {
     uint room = loop_get(GDMR_LOOP_ROOM);
     if (room != GDMR_NONE) loop_set(GDMR_LOOP_ROOM, room - loop_get(GDMR_LOOP_WINNERS));
     loop_set(GDMR_LOOP_DONE, loop_get(GDMR_LOOP_DONE) + 1u);
-    uint pending = g_loop.v[4u * GDMR_SLOT_WORK + 3u];
+    uint pending = at_u(g_loop, 4u * GDMR_SLOT_WORK + 3u).v[0];
     loop_set(GDMR_LOOP_PENDING_WORK, pending);
     if (pending > 0u) halt(GDMR_HALT_FLIPS);
     else if (loop_get(GDMR_LOOP_CAPPED) != 0u) halt(GDMR_HALT_STEINER);

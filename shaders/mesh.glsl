@@ -43,6 +43,18 @@ layout(buffer_reference, std430, buffer_reference_align = 16) buffer Dvec2Ref { 
 layout(buffer_reference, std430, buffer_reference_align = 8) buffer DoubleRef { double v[]; };
 layout(buffer_reference, std430, buffer_reference_align = 8) buffer CandRef { GpuCandidate v[]; };
 
+/* Element i of an array, its address computed in 64 bits: at_u(g_tri_v, k).v[0], never g_tri_v.v[k] (one name per
+ * reference type: glslang does not overload on them). NVIDIA's Vulkan compiler computes the byte offset of
+ * ref.v[i] in 32 bits, so past 4 GiB an access wraps to the start of the buffer: at 502M triangles the candidate
+ * pool (56 bytes each) passed 4 GiB, its records overwrote each other, and the passes then looped on the corrupted
+ * mesh (docs/BENCHMARKS.md, runs 15 and 21). The loads and stores themselves ran at full speed there
+ * (bench_vk_memory), which is why the wrap went unseen. */
+UintRef at_u(UintRef b, uint i) { return UintRef(uint64_t(b) + 4ul * uint64_t(i)); }
+U64Ref at_u64(U64Ref b, uint i) { return U64Ref(uint64_t(b) + 8ul * uint64_t(i)); }
+Dvec2Ref at_d2(Dvec2Ref b, uint i) { return Dvec2Ref(uint64_t(b) + 16ul * uint64_t(i)); }
+DoubleRef at_d(DoubleRef b, uint i) { return DoubleRef(uint64_t(b) + 8ul * uint64_t(i)); }
+CandRef at_c(CandRef b, uint i) { return CandRef(uint64_t(b) + 56ul * uint64_t(i)); }
+
 Dvec2Ref g_points, g_regions;
 DoubleRef g_sizing;
 UintRef g_vert_kind, g_tri_v, g_tri_n, g_tri_seg, g_tri_region, g_segments, g_seg_flags, g_footprint, g_counters,
@@ -84,18 +96,18 @@ void bind_buffers() {
 
 /* Items in this dispatch: from the push constants, or in the resident loop from the dispatch slot pc.base that
  * loop_plan wrote (layout.h, "The GPU-resident loop"). */
-uint pass_n() { return (pc.flags & GDMR_PF_RESIDENT) != 0u ? g_loop.v[4u * pc.base + 3u] : pc.n; }
+uint pass_n() { return (pc.flags & GDMR_PF_RESIDENT) != 0u ? at_u(g_loop, 4u * pc.base + 3u).v[0] : pc.n; }
 
-dvec2 P(uint v) { return g_points.v[v]; }
-uint tv(uint t, uint i) { return g_tri_v.v[3u * t + i]; }
+dvec2 P(uint v) { return at_d2(g_points, v).v[0]; }
+uint tv(uint t, uint i) { return at_u(g_tri_v, 3u * t + i).v[0]; }
 uint e_tri(uint e) { return GDMR_EDGE_TRI(e); }
 uint e_idx(uint e) { return GDMR_EDGE_IDX(e); }
 uint e_slot(uint e) { return 3u * GDMR_EDGE_TRI(e) + GDMR_EDGE_IDX(e); }
-uint e_org(uint e) { return g_tri_v.v[3u * e_tri(e) + e_idx(e)]; }
-uint e_dst(uint e) { return g_tri_v.v[3u * e_tri(e) + (e_idx(e) + 1u) % 3u]; }
-uint e_apex(uint e) { return g_tri_v.v[3u * e_tri(e) + (e_idx(e) + 2u) % 3u]; }
-uint e_twin(uint e) { return g_tri_n.v[e_slot(e)]; }
-uint e_seg(uint e) { return g_tri_seg.v[e_slot(e)]; }
+uint e_org(uint e) { return at_u(g_tri_v, 3u * e_tri(e) + e_idx(e)).v[0]; }
+uint e_dst(uint e) { return at_u(g_tri_v, 3u * e_tri(e) + (e_idx(e) + 1u) % 3u).v[0]; }
+uint e_apex(uint e) { return at_u(g_tri_v, 3u * e_tri(e) + (e_idx(e) + 2u) % 3u).v[0]; }
+uint e_twin(uint e) { return at_u(g_tri_n, e_slot(e)).v[0]; }
+uint e_seg(uint e) { return at_u(g_tri_seg, e_slot(e)).v[0]; }
 /* The representative of an edge: the smaller of its two references. */
 uint e_canon(uint e) {
   uint tw = e_twin(e);
@@ -104,7 +116,7 @@ uint e_canon(uint e) {
 
 /* Work-list append (the flip passes' edge lists). */
 void work_push(uint e) {
-  uint k = atomicAdd(g_counters.v[GDMR_CNT_WORK_OUT], 1u);
-  if (k < pc.work_capacity) g_work_out.v[k] = e;
-  else atomicOr(g_counters.v[GDMR_CNT_OVERFLOW], 4u);
+  uint k = atomicAdd(at_u(g_counters, GDMR_CNT_WORK_OUT).v[0], 1u);
+  if (k < pc.work_capacity) at_u(g_work_out, k).v[0] = e;
+  else atomicOr(at_u(g_counters, GDMR_CNT_OVERFLOW).v[0], 4u);
 }

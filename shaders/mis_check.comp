@@ -13,12 +13,12 @@ void main() {
   bind_buffers();
   uint i = gl_GlobalInvocationID.x;
   if (i >= pass_n()) return;
-  GpuCandidate c = g_cands.v[i];
+  GpuCandidate c = at_c(g_cands, i).v[0];
   if (c.fp_count == 0u) return;  /* cannot be ordered (no classify pass emits one) */
   uint64_t key = claim_key(c);
   for (uint k = 0u; k < c.fp_count; ++k)
-    if (g_mis_claim.v[g_footprint.v[c.fp_begin + k]] != key) return;
-  uint w = atomicAdd(g_counters.v[GDMR_CNT_MIS_WINNERS], 1u);
-  if ((pc.flags & GDMR_PF_RESIDENT) != 0u) g_win_at.v[g_footprint.v[c.fp_begin]] = i + 1u;
-  else g_winners.v[w] = i;
+    if (at_u64(g_mis_claim, at_u(g_footprint, c.fp_begin + k).v[0]).v[0] != key) return;
+  uint w = atomicAdd(at_u(g_counters, GDMR_CNT_MIS_WINNERS).v[0], 1u);
+  if ((pc.flags & GDMR_PF_RESIDENT) != 0u) at_u(g_win_at, at_u(g_footprint, c.fp_begin).v[0]).v[0] = i + 1u;
+  else at_u(g_winners, w).v[0] = i;
 }

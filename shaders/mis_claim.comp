@@ -11,7 +11,7 @@ void main() {
   bind_buffers();
   uint i = gl_GlobalInvocationID.x;
   if (i >= pass_n()) return;
-  GpuCandidate c = g_cands.v[i];
+  GpuCandidate c = at_c(g_cands, i).v[0];
   uint64_t key = claim_key(c);
-  for (uint k = 0u; k < c.fp_count; ++k) atomicMax(g_mis_claim.v[g_footprint.v[c.fp_begin + k]], key);
+  for (uint k = 0u; k < c.fp_count; ++k) atomicMax(at_u64(g_mis_claim, at_u(g_footprint, c.fp_begin + k).v[0]).v[0], key);
 }

@@ -15,8 +15,8 @@ uvec2 thread_sums(uint tile, uint lid, uint n) {
   for (uint k = 0u; k < SCAN_PER_THREAD; ++k) {
     uint t = t0 + k;
     if (t >= n) break;
-    uint a = g_win_at.v[t];
-    if (a != 0u) sum += uvec2(1u, g_cands.v[a - 1u].new_triangles);
+    uint a = at_u(g_win_at, t).v[0];
+    if (a != 0u) sum += uvec2(1u, at_c(g_cands, a - 1u).v[0].new_triangles);
   }
   return sum;
 }

@@ -15,22 +15,22 @@ void main() {
   uint n = pass_n();
   uvec2 total;
   uvec2 at = group_exclusive_scan(thread_sums(tile, lid, n), lid, total) +
-             uvec2(g_scan.v[2u * tile], g_scan.v[2u * tile + 1u]);
+             uvec2(at_u(g_scan, 2u * tile).v[0], at_u(g_scan, 2u * tile + 1u).v[0]);
   uint w = loop_get(GDMR_LOOP_WINNERS), nv = loop_get(GDMR_LOOP_NV);
   uint t0 = tile * GDMR_SCAN_TILE + lid * SCAN_PER_THREAD;
   for (uint k = 0u; k < SCAN_PER_THREAD; ++k) {
     uint t = t0 + k;
     if (t >= n) break;
-    g_mis_claim.v[t] = 0ul;
-    uint a = g_win_at.v[t];
+    at_u64(g_mis_claim, t).v[0] = 0ul;
+    uint a = at_u(g_win_at, t).v[0];
     if (a == 0u) continue;
-    g_win_at.v[t] = 0u;
+    at_u(g_win_at, t).v[0] = 0u;
     if (at.x < w) {
-      g_winners.v[4u * at.x] = a - 1u;
-      g_winners.v[4u * at.x + 1u] = nv + at.x;
-      g_winners.v[4u * at.x + 2u] = n + at.y;
-      g_winners.v[4u * at.x + 3u] = 0u;
+      at_u(g_winners, 4u * at.x).v[0] = a - 1u;
+      at_u(g_winners, 4u * at.x + 1u).v[0] = nv + at.x;
+      at_u(g_winners, 4u * at.x + 2u).v[0] = n + at.y;
+      at_u(g_winners, 4u * at.x + 3u).v[0] = 0u;
     }
-    at += uvec2(1u, g_cands.v[a - 1u].new_triangles);
+    at += uvec2(1u, at_c(g_cands, a - 1u).v[0].new_triangles);
   }
 }

@@ -12,7 +12,7 @@ void main() {
   uvec2 total;
   group_exclusive_scan(thread_sums(tile, lid, pass_n()), lid, total);
   if (lid == 0u) {
-    g_scan.v[2u * tile] = total.x;
-    g_scan.v[2u * tile + 1u] = total.y;
+    at_u(g_scan, 2u * tile).v[0] = total.x;
+    at_u(g_scan, 2u * tile + 1u).v[0] = total.y;
   }
 }

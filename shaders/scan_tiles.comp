@@ -20,12 +20,12 @@ void main() {
   uvec2 carry = uvec2(0u);
   for (uint base = 0u; base < tiles; base += SCAN_GROUP) {
     uint tile = base + lid;
-    uvec2 v = tile < tiles ? uvec2(g_scan.v[2u * tile], g_scan.v[2u * tile + 1u]) : uvec2(0u);
+    uvec2 v = tile < tiles ? uvec2(at_u(g_scan, 2u * tile).v[0], at_u(g_scan, 2u * tile + 1u).v[0]) : uvec2(0u);
     uvec2 total;
     uvec2 off = group_exclusive_scan(v, lid, total) + carry;
     if (tile < tiles) {
-      g_scan.v[2u * tile] = off.x;
-      g_scan.v[2u * tile + 1u] = off.y;
+      at_u(g_scan, 2u * tile).v[0] = off.x;
+      at_u(g_scan, 2u * tile + 1u).v[0] = off.y;
     }
     carry += total;
   }

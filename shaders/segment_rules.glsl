@@ -2,8 +2,8 @@
  * lookups around the point math of rules_math.h (shell_split_point, midpoint, on_one_shell). */
 
 bool end_flag(uint s, uint v, uint bit_a, uint bit_b) {
-  uint f = g_seg_flags.v[s];
-  return (g_segments.v[3u * s] == v && (f & bit_a) != 0u) || (g_segments.v[3u * s + 1u] == v && (f & bit_b) != 0u);
+  uint f = at_u(g_seg_flags, s).v[0];
+  return (at_u(g_segments, 3u * s).v[0] == v && (f & bit_a) != 0u) || (at_u(g_segments, 3u * s + 1u).v[0] == v && (f & bit_b) != 0u);
 }
 bool small_end(uint s, uint v) { return end_flag(s, v, GDMR_SEG_SMALL_A, GDMR_SEG_SMALL_B); }
 
@@ -11,13 +11,13 @@ bool small_end(uint s, uint v) { return end_flag(s, v, GDMR_SEG_SMALL_A, GDMR_SE
  * triangles (Triangle's "acute" end)? */
 void acute_ends(uint e, out bool at_a, out bool at_b) {
   uint t = e_tri(e), i = e_idx(e);
-  at_a = g_tri_seg.v[3u * t + (i + 2u) % 3u] != GDMR_NONE;
-  at_b = g_tri_seg.v[3u * t + (i + 1u) % 3u] != GDMR_NONE;
+  at_a = at_u(g_tri_seg, 3u * t + (i + 2u) % 3u).v[0] != GDMR_NONE;
+  at_b = at_u(g_tri_seg, 3u * t + (i + 1u) % 3u).v[0] != GDMR_NONE;
   uint tw = e_twin(e);
   if (tw == GDMR_NONE) return;
   uint u = e_tri(tw), j = e_idx(tw);
-  at_a = at_a || g_tri_seg.v[3u * u + (j + 1u) % 3u] != GDMR_NONE;
-  at_b = at_b || g_tri_seg.v[3u * u + (j + 2u) % 3u] != GDMR_NONE;
+  at_a = at_a || at_u(g_tri_seg, 3u * u + (j + 1u) % 3u).v[0] != GDMR_NONE;
+  at_b = at_b || at_u(g_tri_seg, 3u * u + (j + 2u) % 3u).v[0] != GDMR_NONE;
 }
 
 /* Split point of subsegment edge e: a concentric shell from its acute end (dst when both), else the midpoint. */
@@ -38,10 +38,10 @@ bool exempt_small_angle(uint t, Shape sh) {
   if (sh.l1 < best) { e = 1u; best = sh.l1; }
   if (sh.l2 < best) { e = 2u; }
   uint p = tv(t, e), q = tv(t, (e + 1u) % 3u);
-  uint s1 = g_vert_kind.v[p], s2 = g_vert_kind.v[q];
+  uint s1 = at_u(g_vert_kind, p).v[0], s2 = at_u(g_vert_kind, q).v[0];
   if (s1 >= pc.num_segments || s2 >= pc.num_segments || s1 == s2) return false;
-  uint a1 = g_segments.v[3u * s1], b1 = g_segments.v[3u * s1 + 1u];
-  uint a2 = g_segments.v[3u * s2], b2 = g_segments.v[3u * s2 + 1u];
+  uint a1 = at_u(g_segments, 3u * s1).v[0], b1 = at_u(g_segments, 3u * s1 + 1u).v[0];
+  uint a2 = at_u(g_segments, 3u * s2).v[0], b2 = at_u(g_segments, 3u * s2 + 1u).v[0];
   uint v = GDMR_NONE;
   if ((a1 == a2 || a1 == b2) && small_end(s1, a1) && small_end(s2, a1)) v = a1;
   else if ((b1 == a2 || b1 == b2) && small_end(s1, b1) && small_end(s2, b1)) v = b1;

@@ -7,13 +7,13 @@
  * Each slot is written by exactly one invocation in each dispatch, so no two invocations race. */
 
 void set_tri(uint t, uint a, uint b, uint c) {
-  g_tri_v.v[3u * t] = a;
-  g_tri_v.v[3u * t + 1u] = b;
-  g_tri_v.v[3u * t + 2u] = c;
+  at_u(g_tri_v, 3u * t).v[0] = a;
+  at_u(g_tri_v, 3u * t + 1u).v[0] = b;
+  at_u(g_tri_v, 3u * t + 2u).v[0] = c;
 }
 void set_edge_raw(uint e, uint twin, uint seg) {
-  g_tri_n.v[e_slot(e)] = twin;
-  g_tri_seg.v[e_slot(e)] = seg;
+  at_u(g_tri_n, e_slot(e)).v[0] = twin;
+  at_u(g_tri_seg, e_slot(e)).v[0] = seg;
 }
 void link_inner(uint e, uint f, uint seg) {
   set_edge_raw(e, f, seg);
@@ -21,10 +21,10 @@ void link_inner(uint e, uint f, uint seg) {
 }
 
 void link_outer_edge(uint e) {
-  uint r = g_tri_n.v[e_slot(e)];
+  uint r = at_u(g_tri_n, e_slot(e)).v[0];
   if (r == GDMR_NONE) return;
-  if (g_tri_mark.v[e_tri(r)] == pc.epoch) g_tri_n.v[e_slot(e)] = g_forward.v[r];
-  else g_tri_n.v[e_slot(r)] = e;
+  if (at_u(g_tri_mark, e_tri(r)).v[0] == pc.epoch) at_u(g_tri_n, e_slot(e)).v[0] = at_u(g_forward, r).v[0];
+  else at_u(g_tri_n, e_slot(r)).v[0] = e;
 }
 
 /* A triangle's vertices, neighbours and marks rotated so that local edge 0 is its edge i. */
@@ -35,7 +35,7 @@ Tri read_rotated(uint t, uint i) {
   Tri r;
   uint j1 = (i + 1u) % 3u, j2 = (i + 2u) % 3u;
   r.v0 = tv(t, i); r.v1 = tv(t, j1); r.v2 = tv(t, j2);
-  r.n0 = g_tri_n.v[3u * t + i]; r.n1 = g_tri_n.v[3u * t + j1]; r.n2 = g_tri_n.v[3u * t + j2];
-  r.s0 = g_tri_seg.v[3u * t + i]; r.s1 = g_tri_seg.v[3u * t + j1]; r.s2 = g_tri_seg.v[3u * t + j2];
+  r.n0 = at_u(g_tri_n, 3u * t + i).v[0]; r.n1 = at_u(g_tri_n, 3u * t + j1).v[0]; r.n2 = at_u(g_tri_n, 3u * t + j2).v[0];
+  r.s0 = at_u(g_tri_seg, 3u * t + i).v[0]; r.s1 = at_u(g_tri_seg, 3u * t + j1).v[0]; r.s2 = at_u(g_tri_seg, 3u * t + j2).v[0];
   return r;
 }

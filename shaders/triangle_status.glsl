@@ -16,15 +16,15 @@ struct TriStatus {
 /* The sizing field at p: bilinear on the grid, clamped to it (refine/sizing_field.h's sizing_h, operation for
  * operation). */
 double sizing_h(dvec2 p) {
-  double nx = g_sizing.v[GDMR_SIZING_NX], ny = g_sizing.v[GDMR_SIZING_NY], inv = g_sizing.v[GDMR_SIZING_INV_SPACING];
-  precise double fx = (p.x - g_sizing.v[GDMR_SIZING_X0]) * inv, fy = (p.y - g_sizing.v[GDMR_SIZING_Y0]) * inv;
+  double nx = at_d(g_sizing, GDMR_SIZING_NX).v[0], ny = at_d(g_sizing, GDMR_SIZING_NY).v[0], inv = at_d(g_sizing, GDMR_SIZING_INV_SPACING).v[0];
+  precise double fx = (p.x - at_d(g_sizing, GDMR_SIZING_X0).v[0]) * inv, fy = (p.y - at_d(g_sizing, GDMR_SIZING_Y0).v[0]) * inv;
   fx = fx < 0.0LF ? 0.0LF : (fx > nx - 1.0LF ? nx - 1.0LF : fx);
   fy = fy < 0.0LF ? 0.0LF : (fy > ny - 1.0LF ? ny - 1.0LF : fy);
   double ix = min(floor(fx), nx - 2.0LF), iy = min(floor(fy), ny - 2.0LF);
   precise double u = fx - ix, v = fy - iy;
   uint r = uint(nx), k = GDMR_SIZING_HEADER + uint(iy) * r + uint(ix);
-  precise double lo = g_sizing.v[k] * (1.0LF - u) + g_sizing.v[k + 1u] * u;
-  precise double hi = g_sizing.v[k + r] * (1.0LF - u) + g_sizing.v[k + r + 1u] * u;
+  precise double lo = at_d(g_sizing, k).v[0] * (1.0LF - u) + at_d(g_sizing, k + 1u).v[0] * u;
+  precise double hi = at_d(g_sizing, k + r).v[0] * (1.0LF - u) + at_d(g_sizing, k + r + 1u).v[0] * u;
   precise double h = lo * (1.0LF - v) + hi * v;
   return h;
 }
@@ -32,9 +32,9 @@ double sizing_h(dvec2 p) {
 /* The tightest of the global, regional and sizing-field bounds (<= 0: none), as the serial reference. */
 double area_bound(uint t, dvec2 a, dvec2 b, dvec2 c) {
   double amax = pc.max_area;
-  uint r = g_tri_region.v[t];
+  uint r = at_u(g_tri_region, t).v[0];
   if ((pc.flags & GDMR_PF_REGIONAL) != 0u && r != GDMR_NONE) {
-    double rmax = g_regions.v[r].y;
+    double rmax = at_d2(g_regions, r).v[0].y;
     if (rmax > 0.0LF) amax = amax > 0.0LF ? min(amax, rmax) : rmax;
   }
   if ((pc.flags & GDMR_PF_SIZING) != 0u) {
