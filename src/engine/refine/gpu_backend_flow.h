@@ -14,6 +14,8 @@
 //   resident_batch(cap, init, n, loop)   records / queues n resident iterations from `init`, block back into loop
 //   host_time(name, t0)                  with --profile, host-side time listed beside the passes
 //   kClaimsStartDirty                    whether mis_claim / win_at hold garbage after create_buffers
+//   kStagingOffThread, staging_off_thread(total)   whether (and how) another thread may prepare the staging
+//                                        slots while the host's thread waits for a batch (gpu_fetch_ahead.h)
 #pragma once
 #include <array>
 #include <chrono>
@@ -109,15 +111,30 @@ class GpuBackendFlow : public Api {
 
   // Host work for the time a resident batch runs on the device (each host calls it between the batch's submit and
   // its wait), readying the fetch (gpu_fetch_ahead.h) where the final size is known (an area bound everywhere) and
-  // large enough for the staged fetch: once per load, in the first batch that follows one of 50 ms or more (so
-  // that pinning them is hidden: the first batches of a run take a few ms), the staging slots, then the start of
-  // the host arrays' job; in that batch and every later one, the job may work until the wait is over.
+  // large enough for the staged fetch: in the first batch of a load, the start of the host arrays' job (which
+  // pins the slots too where Host::kStagingOffThread); otherwise the slots, on this thread, in the first batch
+  // that follows one of 50 ms or more (so that pinning them is hidden: the first batches of a run take a few ms).
+  // In every batch the job may work until the wait is over.
   void while_device_runs() {
-    if (!fetch_ahead_tried_ && last_batch_seconds_ >= gpu_fetch_ahead_after_seconds()) start_fetch_ahead();
+    if (!fetch_ahead_tried_) start_fetch_ahead();
+    if (slots_pending_ && last_batch_seconds_ >= gpu_fetch_ahead_after_seconds()) {
+      slots_pending_ = false;
+      const auto t0 = std::chrono::steady_clock::now();
+      try {
+        host().staging(gpu_mesh_bytes(fetch_ahead_.vertices(), fetch_ahead_.triangles()));
+      } catch (const std::exception&) {
+        // Not fatal here: the fetch prepares its slots itself, and reports what stops it then.
+      }
+      host().host_time("host: readying the fetch during a batch (the staging slots)", t0);
+    }
     fetch_ahead_.resume();
   }
   // The batch's wait is over: the host may allocate again.
   void device_wait_over() { fetch_ahead_.pause(); }
+
+  // Waits for the readying's job and drops what it made: a host whose job reaches into it
+  // (kStagingOffThread) calls this from its destructor, before its members go.
+  void drop_fetch_ahead() noexcept { fetch_ahead_.drop(); }
 
   void start_fetch_ahead() {
     fetch_ahead_tried_ = true;
@@ -127,14 +144,14 @@ class GpuBackendFlow : public Api {
     const uint64_t nt = std::min<uint64_t>(uint64_t(1.02 * double(e)) + 1024, GDMR_MAX_TRIANGLES);
     const uint64_t nv = std::min<uint64_t>(uint64_t(0.51 * double(e)) + nv_ + 1024, GDMR_NONE - 1);
     if (nt <= nt_ || gpu_mesh_bytes(nv, nt) < gpu_staged_transfer_min_bytes()) return;
-    const auto t0 = std::chrono::steady_clock::now();
-    try {
-      host().staging(gpu_mesh_bytes(nv, nt));
-    } catch (const std::exception&) {
-      // Not fatal here: the fetch prepares its slots itself, and reports what stops it then.
+    if constexpr (Host::kStagingOffThread) {
+      const uint64_t total = gpu_mesh_bytes(nv, nt);
+      fetch_ahead_.start(static_cast<uint32_t>(nv), static_cast<uint32_t>(nt), GpuFetchAhead::kThreads,
+                         [this, total] { host().staging_off_thread(total); });
+    } else {
+      fetch_ahead_.start(static_cast<uint32_t>(nv), static_cast<uint32_t>(nt));
+      slots_pending_ = true;
     }
-    fetch_ahead_.start(static_cast<uint32_t>(nv), static_cast<uint32_t>(nt));
-    host().host_time("host: readying the fetch during a batch (slots, then the arrays' thread started)", t0);
   }
 
   // For the resident loop's host side (refine/gpu_resident_host.h) and gpu_reserve.
@@ -223,6 +240,7 @@ class GpuBackendFlow : public Api {
   ResidentGrowth growth_;      // how fast the mesh grew in the resident loop's last batch
   GpuFetchAhead fetch_ahead_;  // the fetch's host arrays, readied during the resident loop
   bool fetch_ahead_tried_ = false;  // this load's readying was started (or found useless)
+  bool slots_pending_ = false;      // the readying still has the slots to pin on this thread
   double last_batch_seconds_ = 0;   // the wall time of the latest resident batch (its submit to its wait's end)
 
  private:
@@ -251,7 +269,7 @@ class GpuBackendFlow : public Api {
     claims_dirty_ = Host::kClaimsStartDirty;
     growth_ = ResidentGrowth{};
     fetch_ahead_.drop();
-    fetch_ahead_tried_ = false;
+    fetch_ahead_tried_ = slots_pending_ = false;
     last_batch_seconds_ = 0;
     if (const SizeEstimate e = estimate_refined_size(mesh, opt); e.area_bounded) growth_.expected_triangles = e.triangles;
     params_ = Params{};
