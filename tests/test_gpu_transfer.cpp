@@ -4,7 +4,6 @@
 // the chunk count against the slots, and no slot is reused before its copy was waited for.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <cstring>
@@ -172,15 +171,6 @@ TEST(GpuTransfer, FetchAheadArraysServeAMeshThatFits) {
   EXPECT_TRUE(ahead.take(resumed, nv, nt));
   EXPECT_EQ(resumed.num_triangles(), nt);
 #endif
-  // A step after the sizing (the CUDA host's slots) runs on the job's thread before take() returns; its failure
-  // is dropped (the fetch reports its own).
-  std::atomic<int> then_ran{0};
-  ahead.start(nv, nt, 2, [&] { ++then_ran; });
-  Mesh after;
-  EXPECT_TRUE(ahead.take(after, nv, nt));
-  EXPECT_EQ(then_ran.load(), 1);
-  ahead.start(nv, nt, 2, [] { throw std::runtime_error("no pinned memory"); });
-  EXPECT_TRUE(ahead.take(after, nv, nt)) << "the arrays serve even when the step after them failed";
   // Outgrown: dropped, the mesh as it was.
   Mesh kept = sample_mesh(10, 20);
   ahead.start(nv, nt, 2);

@@ -14,8 +14,6 @@
 //   resident_batch(cap, init, n, loop)   records / queues n resident iterations from `init`, block back into loop
 //   host_time(name, t0)                  with --profile, host-side time listed beside the passes
 //   kClaimsStartDirty                    whether mis_claim / win_at hold garbage after create_buffers
-//   kStagingOffThread, staging_off_thread(total)   whether (and how) another thread may prepare the staging
-//                                        slots while the host's thread waits for a batch (gpu_fetch_ahead.h)
 #pragma once
 #include <array>
 #include <chrono>
@@ -111,10 +109,9 @@ class GpuBackendFlow : public Api {
 
   // Host work for the time a resident batch runs on the device (each host calls it between the batch's submit and
   // its wait), readying the fetch (gpu_fetch_ahead.h) where the final size is known (an area bound everywhere) and
-  // large enough for the staged fetch: in the first batch of a load, the start of the host arrays' job (which
-  // pins the slots too where Host::kStagingOffThread); otherwise the slots, on this thread, in the first batch
-  // that follows one of 50 ms or more (so that pinning them is hidden: the first batches of a run take a few ms).
-  // In every batch the job may work until the wait is over.
+  // large enough for the staged fetch: in the first batch of a load, the start of the host arrays' job; the
+  // slots, on this thread, in the first batch that follows one of 50 ms or more (so that pinning them is hidden:
+  // the first batches of a run take a few ms). In every batch the job may work until the wait is over.
   void while_device_runs() {
     if (!fetch_ahead_tried_) start_fetch_ahead();
     if (slots_pending_ && last_batch_seconds_ >= gpu_fetch_ahead_after_seconds()) {
@@ -132,10 +129,6 @@ class GpuBackendFlow : public Api {
   // The batch's wait is over: the host may allocate again.
   void device_wait_over() { fetch_ahead_.pause(); }
 
-  // Waits for the readying's job and drops what it made: a host whose job reaches into it
-  // (kStagingOffThread) calls this from its destructor, before its members go.
-  void drop_fetch_ahead() noexcept { fetch_ahead_.drop(); }
-
   void start_fetch_ahead() {
     fetch_ahead_tried_ = true;
     const uint64_t e = growth_.expected_triangles;
@@ -144,14 +137,8 @@ class GpuBackendFlow : public Api {
     const uint64_t nt = std::min<uint64_t>(uint64_t(1.02 * double(e)) + 1024, GDMR_MAX_TRIANGLES);
     const uint64_t nv = std::min<uint64_t>(uint64_t(0.51 * double(e)) + nv_ + 1024, GDMR_NONE - 1);
     if (nt <= nt_ || gpu_mesh_bytes(nv, nt) < gpu_staged_transfer_min_bytes()) return;
-    if constexpr (Host::kStagingOffThread) {
-      const uint64_t total = gpu_mesh_bytes(nv, nt);
-      fetch_ahead_.start(static_cast<uint32_t>(nv), static_cast<uint32_t>(nt), GpuFetchAhead::kThreads,
-                         [this, total] { host().staging_off_thread(total); });
-    } else {
-      fetch_ahead_.start(static_cast<uint32_t>(nv), static_cast<uint32_t>(nt));
-      slots_pending_ = true;
-    }
+    fetch_ahead_.start(static_cast<uint32_t>(nv), static_cast<uint32_t>(nt));
+    slots_pending_ = true;
   }
 
   // For the resident loop's host side (refine/gpu_resident_host.h) and gpu_reserve.

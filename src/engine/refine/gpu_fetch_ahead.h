@@ -5,9 +5,9 @@
 // pinning the staging slots (64-94 ms). Both depend only on the mesh's size, and where an area bound holds
 // everywhere that size is known before the first batch (refine/size_estimate.h), while the host has nothing to
 // do but wait for the device. So from the first batch on the flow sizes the arrays here, on a background thread,
-// and pins the slots: on that thread too where the API allows it (CUDA), else on the host's thread during a batch
-// long enough to hide it (Vulkan: its slots come from a command pool the host's thread records from). The fetch
-// then only copies.
+// and pins the slots on the host's thread during a batch long enough to hide it. The fetch then only copies.
+// (Pinning CUDA's slots on the background thread instead cost the loop 0.07 s at 109M triangles, H100 run 24: the
+// runtime serialises it with the host thread's calls.)
 //
 // The background prefault must not hold up the loop. Faulting pages in holds the process's memory-map lock, and
 // every allocation the host makes between batches (cudaMalloc, cudaFree: the pools' growth) waits for it: run
@@ -51,22 +51,15 @@ class GpuFetchAhead {
   ~GpuFetchAhead() { drop(); }
 
   // Starts sizing the arrays (gpu_size_mesh_arrays, on `threads` threads besides the caller's, which returns at
-  // once), paused; then, where given and once the gate is open, `then` on the job's thread (the CUDA host pins its
-  // staging slots there: its failure is the fetch's to report, so it is dropped here). A second start before
-  // take() or drop() replaces the first.
-  void start(uint32_t nv, uint32_t nt, unsigned threads = kThreads, std::function<void()> then = {}) {
+  // once), paused. A second start before take() or drop() replaces the first.
+  void start(uint32_t nv, uint32_t nt, unsigned threads = kThreads) {
     drop();
     nv_ = nv;
     nt_ = nt;
     gate_ = std::make_shared<Gate>();
-    job_ = std::async(std::launch::async, [nv, nt, threads, gate = gate_, then = std::move(then)] {
+    job_ = std::async(std::launch::async, [nv, nt, threads, gate = gate_] {
       Mesh m;
       gpu_size_mesh_arrays(m, nv, nt, threads, kPiece, [&gate] { gate->pass(); });
-      if (then) try {
-          gate->pass();
-          then();
-        } catch (const std::exception&) {
-        }
       return m;
     });
   }

@@ -85,11 +85,6 @@ class CudaBackend final : public GpuBackendFlow<CudaBackend, CudaBackendApi, Pas
     if (opt.profile) profiler_ = std::make_unique<CudaProfiler>();
   }
 
-  // The fetch's readying may be pinning staging_ on its thread (staging_off_thread).
-  ~CudaBackend() override { drop_fetch_ahead(); }
-  CudaBackend(const CudaBackend&) = delete;
-  CudaBackend& operator=(const CudaBackend&) = delete;
-
   std::string name() const override { return "cuda (" + device_name() + ")"; }
   std::string device_name() const override { return prop_.name; }
   std::vector<CudaPassProfile> profile() const override { return profile_.longest_first(); }
@@ -134,13 +129,6 @@ class CudaBackend final : public GpuBackendFlow<CudaBackend, CudaBackendApi, Pas
     staging_.prepare(total);
     staging_.bind(buf_);
     return staging_;
-  }
-  // The fetch's readying pins them on its own thread (gpu_fetch_ahead.h): the host's thread reaches staging_ next
-  // in the fetch, after joining that thread. The device is per thread in the runtime.
-  static constexpr bool kStagingOffThread = true;
-  void staging_off_thread(uint64_t total) {
-    GDMR_CUDA_CHECK(cudaSetDevice(device_));
-    staging(total);
   }
   void upload_bytes(uint32_t b, const void* src, uint64_t bytes) { buf_[b].upload_bytes(src, bytes); }
   void download_bytes(uint32_t b, void* dst, uint64_t bytes) { buf_[b].download_bytes(dst, bytes); }

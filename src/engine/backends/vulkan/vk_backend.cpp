@@ -96,10 +96,6 @@ class VulkanBackend final : public GpuBackendFlow<VulkanBackend, VulkanBackendAp
     table_dirty_ = true;
   }
   // The staging slots, prepared for transfers of `total` bytes.
-  // The slots' command buffers come from the context's pool, which the host's thread records from: only that
-  // thread prepares them (gpu_fetch_ahead.h).
-  static constexpr bool kStagingOffThread = false;
-  void staging_off_thread(uint64_t) {}
   VkStagingSlots& staging(uint64_t total) {
     if (!slots_) slots_ = std::make_unique<VkStagingSlots>(*ctx_);
     slots_->prepare(total);
