@@ -1,7 +1,8 @@
 // Vulkan device memory on its own, no mesh: what creating and freeing a mesh buffer (VkBufferBox) costs per size,
 // and how fast a pass streams and gathers through buffers below and above 4 GiB, at offsets below and above
-// 4 GiB. Issue 17: on an H100, Vulkan's buffer growth cost 20x CUDA's for the same buffers, and the refinement
-// passes ran 10-30x slower once a mesh buffer passed 4 GiB (docs/BENCHMARKS.md). GDMR_VK_ALLOCATION=shared
+// 4 GiB, and whether a pass's stores land where they belong (a wrapped address is as fast as a right one). Issue
+// 17: on an H100, Vulkan's buffer growth cost 20x CUDA's for the same buffers, and the refinement passes went wrong
+// once a mesh buffer passed 4 GiB (docs/BENCHMARKS.md, runs 15 and 21). GDMR_VK_ALLOCATION=shared
 // allocates as gdmr did before run 13, without dedicated allocations (src/engine/backends/vulkan/vk_buffer.cpp).
 //
 //   bench_vk_memory [LARGEST_GIB (default 6)]
@@ -10,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "backends/vulkan/vk_buffer.h"
@@ -67,6 +69,22 @@ double time_pass(VkContext& ctx, const ComputePipeline& pipe, const VkBufferBox&
   return best;
 }
 
+// Where the pass's stores went (runs 15 and 21: `ref.v[i]` past 4 GiB wrapped on NVIDIA, at full speed, and the
+// timings alone never showed it): the range's first and last elements must hold 2 (src + 1; for records, their
+// new_triangles word), the buffer having been zeroed before the pass.
+std::string check_stores(const VkBufferBox& dst, uint64_t first, uint32_t n, bool records) {
+  const uint64_t stride = records ? 56 : 4, field = records ? 52 : 0;
+  std::string out;
+  for (const uint64_t i : {first, first + n - 1}) {
+    uint32_t v = 0;
+    dst.download_bytes(&v, 4, i * stride + field);
+    if (v != 2u)
+      out += "; WRONG: element " + std::to_string(i) + " (byte " + std::to_string(i * stride + field) + ") holds " +
+             std::to_string(v) + ", not 2 (the stores went elsewhere: a wrapped address?)";
+  }
+  return out.empty() ? "; stores where they belong" : out;
+}
+
 void time_access(VkContext& ctx, double largest_gib) {
   const ComputePipeline pipe(ctx, shader_spirv("bench_memory"), sizeof(MemoryPush), "bench_memory");
   const double small_gib = std::min(1.0, largest_gib / 4);
@@ -86,11 +104,13 @@ void time_access(VkContext& ctx, double largest_gib) {
         const bool records = mode & 16u;
         const uint64_t at = records ? first * 4 / 56 : first;
         const uint32_t n = records ? static_cast<uint32_t>(uint64_t(words) * 4 / 56) : words;
+        const bool stores = (mode & 4u) == 0u;  // a plain store of src + 1 (= 2) to every element of the range
+        if (stores) dst.fill(0);
         const double ms = time_pass(ctx, pipe, src, dst, at, n, mode);
         const char* op = records ? "56-byte records" : (mode & 8u) ? "64-bit atomicMax" : (mode & 4u) ? "32-bit atomicAdd" : "load + store";
-        std::printf("buffers of %.2f GiB, %u words at %.2f GiB, %s, %s address, %s: %.3f ms (%.0f GB/s)\n", gib,
+        std::printf("buffers of %.2f GiB, %u words at %.2f GiB, %s, %s address, %s: %.3f ms (%.0f GB/s)%s\n", gib,
                     words, first * 4 / kGiB, (mode & 1) ? "gather" : "stream", (mode & 2) ? "32-bit index" : "64-bit",
-                    op, ms, 2.0 * words * 4 / 1e6 / ms);
+                    op, ms, 2.0 * words * 4 / 1e6 / ms, stores ? check_stores(dst, at, n, records).c_str() : "");
       }
   }
 }
