@@ -286,6 +286,18 @@ def domain_of(row):
 def plot_scale(path, png):
     """Time, triangles/s and device bytes per triangle against mesh size, one line per backend/mode and domain."""
     rows = [r for r in read_csv(path) if r["backend"] != "cgal" and int(r["triangles"] or 0) > 0]
+    # A device call's rows (bench/results/scale_*_runN.csv): `run_step` names the step. The baseline build's steps
+    # (NAME_base, base) are drawn as their own series; repeats (NAME_again, new_again) and environment variants
+    # (NAME_GDMR_..., v_...) are not drawn: they would zigzag the curves they share a backend with.
+    drawn = []
+    for r in rows:
+        step = r.get("run_step", "").split(":")[-1]
+        if "again" in step or "GDMR_" in step or step.startswith("v_"):
+            continue
+        if (step == "base" or step.endswith("_base")) and not r["backend"].endswith(" baseline"):
+            r = dict(r, backend=r["backend"] + " baseline")
+        drawn.append(r)
+    rows = drawn
     if not rows:
         return
     domains = []
