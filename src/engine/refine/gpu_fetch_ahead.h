@@ -30,7 +30,7 @@ inline bool gpu_fetch_ahead_enabled() {
   return !(e && e[0] == '0' && e[1] == '\0');
 }
 
-// The flow starts the readying in the first batch after one that took at least this long (50 ms;
+// The flow pins the fetch's staging slots in the first batch after one that took at least this long (50 ms;
 // GDMR_FETCH_AHEAD_AFTER_MS sets it: the tests' small meshes have no batch that long on a GPU).
 inline double gpu_fetch_ahead_after_seconds() {
   const char* e = std::getenv("GDMR_FETCH_AHEAD_AFTER_MS");
