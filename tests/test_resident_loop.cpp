@@ -293,35 +293,24 @@ TEST_P(ResidentRuns, FlipRoundsRunOutAndTheHostFinishesThem) {
 }
 
 
-// The CUDA backend runs a batch that can reach only a few thousand triangles as one launch (resident_block_kernel,
-// cuda_passes.cu: one block, or a cooperative grid of a few), larger ones as a launch per pass. Forced one way or
-// the other (GDMR_CUDA_BLOCK_LOOP_TRIANGLES: 0 never, 2^30 always; GDMR_CUDA_BLOCK_LOOP_BLOCKS / _THREADS: 1, 3 or
-// 5 blocks of 256 or 1024 threads),
-// every case gives the reference's mesh and iterations, at batch 1 (a launch per iteration) and 8.
+// The CUDA backend runs a batch that can reach only a few thousand triangles as one launch of one block
+// (resident_block_kernel, cuda_passes.cu), larger ones as a launch per pass. Forced one way or the other
+// (GDMR_CUDA_BLOCK_LOOP_TRIANGLES: 0 never, 2^30 always), every case gives the reference's mesh and iterations,
+// at batch 1 (a launch per iteration) and 8.
 TEST_P(ResidentRuns, CudaOneLaunchLoopAndLaunchPerPassGiveTheSameMesh) {
   if (GetParam() != "cuda") GTEST_SKIP() << "only the CUDA backend has the one-launch loop";
   GDMR_SKIP_IF_UNAVAILABLE(GetParam());
-  struct Mode {
-    const char* max_triangles;
-    const char* blocks;
-    const char* threads = "256";
-  };
   for (const Case& c : kCases) {
     const Outcome& ref = reference(c.name, c.asset, c.opt);
-    for (const Mode mode : {Mode{"0", "1"}, Mode{"1073741824", "1"}, Mode{"1073741824", "5"}, Mode{"1073741824", "1", "1024"},
-                            Mode{"1073741824", "3", "1024"}})
+    for (const char* max_triangles : {"0", "1073741824"})
       for (const uint32_t batch : {1u, 8u}) {
         RefineOptions o = c.opt;
         o.resident_batch = batch;
-        ASSERT_EQ(setenv("GDMR_CUDA_BLOCK_LOOP_TRIANGLES", mode.max_triangles, 1), 0);
-        ASSERT_EQ(setenv("GDMR_CUDA_BLOCK_LOOP_BLOCKS", mode.blocks, 1), 0);
-        ASSERT_EQ(setenv("GDMR_CUDA_BLOCK_LOOP_THREADS", mode.threads, 1), 0);
+        ASSERT_EQ(setenv("GDMR_CUDA_BLOCK_LOOP_TRIANGLES", max_triangles, 1), 0);
         const Outcome r = refine(GetParam(), c.asset, o);
         unsetenv("GDMR_CUDA_BLOCK_LOOP_TRIANGLES");
-        unsetenv("GDMR_CUDA_BLOCK_LOOP_BLOCKS");
-        unsetenv("GDMR_CUDA_BLOCK_LOOP_THREADS");
-        const std::string what = std::string(c.name) + ", one launch up to " + mode.max_triangles + " triangles on " +
-                                 mode.blocks + " blocks of " + mode.threads + ", batch " + std::to_string(batch);
+        const std::string what = std::string(c.name) + ", one launch up to " + max_triangles + " triangles, batch " +
+                                 std::to_string(batch);
         expect_same_outcome(ref.report, r.report, what);
         expect_same_mesh(ref.mesh, r.mesh, what);
         expect_mode(r, true, what);

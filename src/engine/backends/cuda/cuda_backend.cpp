@@ -218,19 +218,6 @@ class CudaBackend final : public GpuBackendFlow<CudaBackend, CudaBackendApi, Pas
     const char* e = std::getenv("GDMR_CUDA_BLOCK_LOOP_TRIANGLES");
     return e && *e ? std::strtoull(e, nullptr, 10) : uint64_t(8192);
   }
-  // The launch's shape: one block of 256 threads. GDMR_CUDA_BLOCK_LOOP_BLOCKS and GDMR_CUDA_BLOCK_LOOP_THREADS
-  // (256 or 1024) set others, for the tests and the benchmarks: a cooperative grid of 5 blocks (a grid barrier
-  // between passes) took the paper's domains 1.3-1.4x as long as one block (H100, run 18).
-  static unsigned block_loop_threads() {
-    const char* e = std::getenv("GDMR_CUDA_BLOCK_LOOP_THREADS");
-    return e && std::strtoul(e, nullptr, 10) == cuda::kBlockLoopWideThreads ? cuda::kBlockLoopWideThreads
-                                                                             : cuda::kBlockLoopThreads;
-  }
-  static unsigned block_loop_blocks(unsigned threads) {
-    const char* e = std::getenv("GDMR_CUDA_BLOCK_LOOP_BLOCKS");
-    const uint64_t want = e && *e ? std::strtoull(e, nullptr, 10) : 1;
-    return want <= 1 ? 1u : static_cast<unsigned>(std::min<uint64_t>(want, cuda::resident_block_max_blocks(threads)));
-  }
   // The `n` iterations of a resident batch as one launch (cuda::BlockLoopArgs): the plan of an iteration as
   // resident_launches gives it, recorded from the first; the epochs advance as the launches' would.
   void launch_block_loop(uint32_t n) {
@@ -258,8 +245,7 @@ class CudaBackend final : public GpuBackendFlow<CudaBackend, CudaBackendApi, Pas
     }
     kernels_in_step_ = "resident_block";
     if (profiler_) profiler_->begin("resident_block");
-    const unsigned threads = block_loop_threads();
-    const cudaError_t err = cuda::launch_resident_block(b, block_loop_blocks(threads), threads);
+    const cudaError_t err = cuda::launch_resident_block(b);
     if (err != cudaSuccess) throw CudaError("launching resident_block", err);
     if (profiler_) profiler_->end();
   }

@@ -41,11 +41,8 @@ __device__ inline void loop_plan(const DeviceMesh& m, u32 step) {
   }
   u32* const cnt = m.counters;
   const u32 nt = m.loop[GDMR_LOOP_NT];
-  // This iteration's stats record (stat()), found once: only PLAN_END moves GDMR_LOOP_DONE, after its last write
-  // (one thread's dependent loads are most of what a plan step costs in the one-launch loop, cuda_passes.cu).
-  u32* const rec = &stat(m, 0u);
   if (step == GDMR_PLAN_BEGIN) {
-    for (u32 f = 0u; f < GDMR_STAT_WORDS; ++f) rec[f] = 0u;
+    for (u32 f = 0u; f < GDMR_STAT_WORDS; ++f) stat(m, f) = 0u;
     clear_counters(m);
     clear_slots(m);
     set_slot(m, GDMR_SLOT_TRIS, nt, 128u);
@@ -55,20 +52,20 @@ __device__ inline void loop_plan(const DeviceMesh& m, u32 step) {
   } else if (step == GDMR_PLAN_SEGMENTS) {
     if (cnt[GDMR_CNT_OVERFLOW] & 1u) return halt(m, GDMR_HALT_GROW);
     const u32 cands = cnt[GDMR_CNT_CANDS];
-    rec[GDMR_STAT_SEGMENT_PHASE] = cands > 0u ? 1u : 0u;
+    stat(m, GDMR_STAT_SEGMENT_PHASE) = cands > 0u ? 1u : 0u;
     set_slot(m, GDMR_SLOT_CLASSIFY, cands > 0u ? 0u : nt, 128u);
   } else if (step == GDMR_PLAN_TRIANGLES) {
     if (cnt[GDMR_CNT_OVERFLOW] & 1u) return halt(m, GDMR_HALT_GROW);
     const u32 cands = cnt[GDMR_CNT_CANDS];
-    rec[GDMR_STAT_CANDIDATES] = cands;
-    if (rec[GDMR_STAT_SEGMENT_PHASE] == 0u) {
-      rec[GDMR_STAT_POOR] = cnt[GDMR_CNT_POOR];
-      rec[GDMR_STAT_POOR_AREA] = cnt[GDMR_CNT_POOR_AREA];
-      rec[GDMR_STAT_EXEMPT] = cnt[GDMR_CNT_EXEMPT];
-      rec[GDMR_STAT_REJECTED] = cnt[GDMR_CNT_REJECTED];
-      rec[GDMR_STAT_WORST_RATIO] = cnt[GDMR_CNT_WORST_RATIO];
-      rec[GDMR_STAT_QSUM_LO] = cnt[GDMR_CNT_QSUM_LO];
-      rec[GDMR_STAT_QSUM_HI] = cnt[GDMR_CNT_QSUM_HI];
+    stat(m, GDMR_STAT_CANDIDATES) = cands;
+    if (stat(m, GDMR_STAT_SEGMENT_PHASE) == 0u) {
+      stat(m, GDMR_STAT_POOR) = cnt[GDMR_CNT_POOR];
+      stat(m, GDMR_STAT_POOR_AREA) = cnt[GDMR_CNT_POOR_AREA];
+      stat(m, GDMR_STAT_EXEMPT) = cnt[GDMR_CNT_EXEMPT];
+      stat(m, GDMR_STAT_REJECTED) = cnt[GDMR_CNT_REJECTED];
+      stat(m, GDMR_STAT_WORST_RATIO) = cnt[GDMR_CNT_WORST_RATIO];
+      stat(m, GDMR_STAT_QSUM_LO) = cnt[GDMR_CNT_QSUM_LO];
+      stat(m, GDMR_STAT_QSUM_HI) = cnt[GDMR_CNT_QSUM_HI];
       const double stop = __hiloint2double(static_cast<int>(m.loop[GDMR_LOOP_STOP_HI]), static_cast<int>(m.loop[GDMR_LOOP_STOP_LO]));
       const u64 qsum = static_cast<u64>(cnt[GDMR_CNT_QSUM_LO]) | (static_cast<u64>(cnt[GDMR_CNT_QSUM_HI]) << 32);
       const double mean = nt > 0u ? static_cast<double>(qsum) / GDMR_QUALITY_SCALE / static_cast<double>(nt) : 0.0;
@@ -83,7 +80,7 @@ __device__ inline void loop_plan(const DeviceMesh& m, u32 step) {
       nt_new = nt;
       if (w > 0u) nt_new = m.winners[4u * (w - 1u) + 2u] + m.cands[m.winners[4u * (w - 1u)]].new_triangles;
     }
-    rec[GDMR_STAT_WINNERS] = w;
+    stat(m, GDMR_STAT_WINNERS) = w;
     m.loop[GDMR_LOOP_NT] = nt_new;
     m.loop[GDMR_LOOP_NV] += w;
     clear_counters(m);
@@ -93,15 +90,15 @@ __device__ inline void loop_plan(const DeviceMesh& m, u32 step) {
     if (cnt[GDMR_CNT_OVERFLOW] & 4u) return halt(m, GDMR_HALT_ERROR);
     u32 work = cnt[GDMR_CNT_WORK_OUT];
     if (step == GDMR_PLAN_FLIPPED) {
-      rec[GDMR_STAT_FLIPS] += cnt[GDMR_CNT_FLIPS];
+      stat(m, GDMR_STAT_FLIPS) += cnt[GDMR_CNT_FLIPS];
       if (cnt[GDMR_CNT_FLIPPABLE] == 0u) work = 0u;
-      else rec[GDMR_STAT_ROUNDS] += 1u;
+      else stat(m, GDMR_STAT_ROUNDS) += 1u;
     }
     clear_counters(m);
     set_slot(m, GDMR_SLOT_WINNERS, 0u, 1u);
     set_slot(m, GDMR_SLOT_WORK, work, 128u);
   } else if (step == GDMR_PLAN_END) {
-    rec[GDMR_STAT_TRIANGLES] = nt;
+    stat(m, GDMR_STAT_TRIANGLES) = nt;
     const u32 room = m.loop[GDMR_LOOP_ROOM];
     if (room != GDMR_NONE) m.loop[GDMR_LOOP_ROOM] = room - m.loop[GDMR_LOOP_WINNERS];
     m.loop[GDMR_LOOP_DONE] += 1u;
@@ -130,24 +127,20 @@ __device__ inline ScanPair thread_sums(const DeviceMesh& m, u32 tile, u32 lid, u
   return sum;
 }
 
-// The scans' barrier: the block's first kScanGroup threads (named barrier 1). In the scan kernels that is the whole
-// block, as __syncthreads; in the one-launch loop's larger blocks (cuda_passes.cu) only those threads scan.
-__device__ inline void scan_barrier() { asm volatile("bar.sync 1, %0;" ::"n"(kScanGroup) : "memory"); }
-
-// Exclusive prefix sums over the scan group (each of its threads calls it); `total` gets the group's sum.
+// Exclusive prefix sums over the block (every thread calls it); `total` gets the block's sum.
 __device__ inline ScanPair block_exclusive_scan(ScanPair v, u32 lid, ScanPair& total) {
   __shared__ ScanPair s[kScanGroup];
   s[lid] = v;
-  scan_barrier();
+  __syncthreads();
   for (u32 off = 1u; off < kScanGroup; off <<= 1u) {
     const ScanPair add = lid >= off ? s[lid - off] : ScanPair{0u, 0u};
-    scan_barrier();
+    __syncthreads();
     s[lid] = s[lid] + add;
-    scan_barrier();
+    __syncthreads();
   }
   total = s[kScanGroup - 1u];
   const ScanPair inclusive = s[lid];
-  scan_barrier();
+  __syncthreads();
   return {inclusive.x - v.x, inclusive.y - v.y};
 }
 

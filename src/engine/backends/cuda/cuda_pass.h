@@ -73,9 +73,8 @@ cudaError_t launch(Kernel k, const PassArgs& args);
 cudaError_t launch_grid(Kernel k, const PassArgs& args, unsigned blocks);
 
 // The resident loop of a small mesh in one launch (resident_block_kernel, cuda_passes.cu): every pass of every
-// iteration runs in one launch of a few blocks (one, or a cooperative grid), with a barrier between passes,
-// instead of 57 launches an iteration (each a few microseconds of launch and drain, which is all a pass over a few
-// thousand triangles costs). The
+// iteration runs in one launch of one block, with a barrier between passes, instead of 57 launches an iteration
+// (each a few microseconds of launch and drain, which is all a pass over a few thousand triangles costs). The
 // steps are the host's plan of one iteration (refine/gpu_resident_host.h resident_iteration_steps), each with
 // what resident_launches gives its parameters: the kernel, the plan step or dispatch slot, the crossed work lists
 // of odd flip rounds, and the epoch as an offset from the iteration's first.
@@ -94,15 +93,11 @@ struct BlockLoopArgs {
   uint32_t steps = 0;         // entries of step[]
   BlockLoopStep step[kBlockLoopMaxSteps] = {};
 };
-// Threads per block of that launch: the scan passes' block size (the scans use that many of a block in any case),
-// or a wide block (more threads over the items, 64 registers each instead of 186).
-inline constexpr unsigned kBlockLoopThreads = 256, kBlockLoopWideThreads = 1024;
-// Launches it on `blocks` blocks of `threads` (more than one block: a cooperative launch, at most
-// resident_block_max_blocks(threads)).
-cudaError_t launch_resident_block(const BlockLoopArgs& args, unsigned blocks, unsigned threads);
-// The most blocks of `threads` a cooperative launch of it may have on the current device (all resident at once);
-// 1 where the device has no cooperative launch.
-unsigned resident_block_max_blocks(unsigned threads);
+// Threads of that block: the scan passes' block size, which their shared-memory scans assume. (A cooperative grid
+// of several blocks, a grid barrier between passes, and a block of 1024 threads, 64 registers each instead of
+// 186, both took the paper's domains 1.3-2x as long: H100 runs 18 and 19, docs/BENCHMARKS.md.)
+inline constexpr unsigned kBlockLoopThreads = 256;
+cudaError_t launch_resident_block(const BlockLoopArgs& args);
 
 // Asks the runtime for every kernel's attributes: fails (cudaErrorNoKernelImageForDevice, typically) when this
 // build holds no code the current device can run, before any pass is attempted.

@@ -3,9 +3,6 @@
 // per item, 128 threads per block, as the shaders' local_size_x. The one departure: classify_triangles does not
 // seed a cavity with the triangle across an edge that has none (the GLSL would read outside the buffer there, on
 // a mesh no valid input produces).
-#include <cooperative_groups.h>
-
-#include <algorithm>
 #include <cstdint>
 
 #include "backends/cuda/cuda_locate.cuh"
@@ -19,8 +16,6 @@
 
 namespace gdmr::cuda {
 namespace {
-
-namespace cg = cooperative_groups;
 
 constexpr u32 kBlock = 128;
 
@@ -341,64 +336,51 @@ __global__ void __launch_bounds__(kScanGroup) scan_emit_kernel(const __grid_cons
   for (u32 tile = blockIdx.x; tile < tiles; tile += gridDim.x) scan_emit_tile(m, tile);
 }
 
-// ---- The resident loop of a small mesh in one launch (BlockLoopArgs, cuda_pass.h) ----
+// ---- The resident loop of a small mesh in one launch of one block (BlockLoopArgs, cuda_pass.h) ----
 
-__device__ inline u32 loop_thread() { return blockIdx.x * blockDim.x + threadIdx.x; }
-__device__ inline u32 loop_threads() { return gridDim.x * blockDim.x; }
-
-// One pass over the whole of its slot's count by this launch's threads: what the pass's kernel does over its grid.
+// One pass over the whole of its slot's count by this block: what the pass's kernel does over its grid.
 template <void (*Item)(const DeviceMesh&, u32)>
-__device__ void loop_items(const DeviceMesh& m) {
-  for (u32 t = loop_thread(); t < m.n; t += loop_threads()) Item(m, t);
+__device__ void block_items(const DeviceMesh& m) {
+  for (u32 t = threadIdx.x; t < m.n; t += blockDim.x) Item(m, t);
 }
-__device__ void loop_pass(Kernel k, const DeviceMesh& m) {
+__device__ void block_pass(Kernel k, const DeviceMesh& m) {
   const u32 tiles = (m.n + GDMR_SCAN_TILE - 1u) / GDMR_SCAN_TILE;
   switch (k) {
-    case Kernel::kCensus:  // over whole blocks, as census_kernel: every thread of a warp reaches the reduction
-      for (u32 base = blockIdx.x * blockDim.x; base < m.n; base += loop_threads()) census_item(m, base + threadIdx.x);
+    case Kernel::kCensus:  // over whole warps, as census_kernel: every thread of a warp reaches the reduction
+      for (u32 base = 0u; base < m.n; base += blockDim.x) census_item(m, base + threadIdx.x);
       break;
-    case Kernel::kClassifySegments: loop_items<classify_segments_item>(m); break;
-    case Kernel::kClassifyTriangles: loop_items<classify_triangles_item>(m); break;
-    case Kernel::kInsert: loop_items<insert_item>(m); break;
-    case Kernel::kInsertLink: loop_items<insert_link_item>(m); break;
-    case Kernel::kFlipMark: loop_items<flip_mark_item>(m); break;
-    case Kernel::kFlipApply: loop_items<flip_apply_item>(m); break;
-    case Kernel::kFlipLink: loop_items<flip_link_item>(m); break;
-    case Kernel::kMisClaim: loop_items<mis_claim_item>(m); break;
-    case Kernel::kMisCheck: loop_items<mis_check_item>(m); break;
+    case Kernel::kClassifySegments: block_items<classify_segments_item>(m); break;
+    case Kernel::kClassifyTriangles: block_items<classify_triangles_item>(m); break;
+    case Kernel::kInsert: block_items<insert_item>(m); break;
+    case Kernel::kInsertLink: block_items<insert_link_item>(m); break;
+    case Kernel::kFlipMark: block_items<flip_mark_item>(m); break;
+    case Kernel::kFlipApply: block_items<flip_apply_item>(m); break;
+    case Kernel::kFlipLink: block_items<flip_link_item>(m); break;
+    case Kernel::kMisClaim: block_items<mis_claim_item>(m); break;
+    case Kernel::kMisCheck: block_items<mis_check_item>(m); break;
     case Kernel::kLoopPlan:
-      if (loop_thread() == 0u) loop_plan(m, m.pc.n);
+      if (threadIdx.x == 0u) loop_plan(m, m.pc.n);
       break;
-    // The scans: each block's first kScanGroup threads (their shared-memory scans assume that many).
+    // The scans: the block is one scan group (kBlockLoopThreads == kScanGroup), as their kernels' blocks are.
     case Kernel::kScanReduce:
-      if (threadIdx.x < kScanGroup)
-        for (u32 tile = blockIdx.x; tile < tiles; tile += gridDim.x) scan_reduce_tile(m, tile);
+      for (u32 tile = 0u; tile < tiles; ++tile) scan_reduce_tile(m, tile);
       break;
-    case Kernel::kScanTiles:
-      if (blockIdx.x == 0u && threadIdx.x < kScanGroup) scan_tiles(m);
-      break;
+    case Kernel::kScanTiles: scan_tiles(m); break;
     case Kernel::kScanEmit:
-      if (threadIdx.x < kScanGroup)
-        for (u32 tile = blockIdx.x; tile < tiles; tile += gridDim.x) scan_emit_tile(m, tile);
+      for (u32 tile = 0u; tile < tiles; ++tile) scan_emit_tile(m, tile);
       break;
     case Kernel::kCount: break;
   }
 }
 
-// The barrier between two steps: the end of a kernel, between launches. It makes every write and atomic before it
-// visible to every thread after it (a block barrier within one block; a grid barrier, cooperative launch only,
-// across blocks).
-__device__ inline void loop_barrier() {
-  if (gridDim.x == 1u) __syncthreads();
-  else cg::this_grid().sync();
-}
-
-// Every step of every queued iteration, a barrier after each. Two shortcuts, both exact: the flip rounds after
-// an insert or a round that left no work are skipped (each would find an empty work list, and its plan step
-// would write what is already there), and the loop stops after an iteration that left a halt (the launches after it would find the
-// halt and do nothing). Every thread reads the state that decides either after a barrier, so all take it alike.
-template <unsigned kThreads>
-__global__ void __launch_bounds__(kThreads, 1) resident_block_kernel(const __grid_constant__ BlockLoopArgs b) {
+// Every step of every queued iteration, a block barrier after each: the barrier makes every write and atomic of
+// the block before it visible to all its threads after it, as the end of a kernel does between launches. Two
+// shortcuts, both exact: the flip rounds after an insert or a round that left no work are skipped (each would find
+// an empty work list, and its plan step would write what is already there), and the loop stops after an iteration
+// that left a halt (the launches after it would find the halt and do nothing). Every thread reads the state that
+// decides either after a barrier, so all take it alike.
+static_assert(kBlockLoopThreads == kScanGroup, "the one-launch loop's block is one scan group");
+__global__ void __launch_bounds__(kBlockLoopThreads, 1) resident_block_kernel(const __grid_constant__ BlockLoopArgs b) {
   PassArgs a = b.a;
   const u32 flags = b.a.p.flags;
   const volatile u32* loop = static_cast<const u32*>(a.buf[GDMR_BUF_LOOP]);
@@ -410,8 +392,8 @@ __global__ void __launch_bounds__(kThreads, 1) resident_block_kernel(const __gri
       const Kernel kernel = static_cast<Kernel>(s.kernel);
       if (kernel == Kernel::kLoopPlan) a.p.n = s.arg;
       else a.p.base = s.arg;
-      loop_pass(kernel, DeviceMesh(a));
-      loop_barrier();
+      block_pass(kernel, DeviceMesh(a));
+      __syncthreads();
       if (kernel == Kernel::kLoopPlan && (s.arg == GDMR_PLAN_INSERTED || s.arg == GDMR_PLAN_FLIPPED) &&
           loop[4u * GDMR_SLOT_WORK + 3u] == 0u)
         while (k + 1u < b.steps && !(b.step[k + 1u].kernel == static_cast<uint8_t>(Kernel::kLoopPlan) &&
@@ -480,35 +462,9 @@ cudaError_t launch_grid(Kernel k, const PassArgs& args, unsigned blocks) {
   return cudaGetLastError();
 }
 
-// The kernel for blocks of `threads` (kBlockLoopThreads or kBlockLoopWideThreads).
-const void* resident_block_fn(unsigned threads) {
-  return threads == kBlockLoopWideThreads ? reinterpret_cast<const void*>(resident_block_kernel<kBlockLoopWideThreads>)
-                                          : reinterpret_cast<const void*>(resident_block_kernel<kBlockLoopThreads>);
-}
-
-cudaError_t launch_resident_block(const BlockLoopArgs& args, unsigned blocks, unsigned threads) {
-  if (threads != kBlockLoopWideThreads) threads = kBlockLoopThreads;
-  if (blocks <= 1) {
-    if (threads == kBlockLoopWideThreads) resident_block_kernel<kBlockLoopWideThreads><<<1, threads>>>(args);
-    else resident_block_kernel<kBlockLoopThreads><<<1, threads>>>(args);
-    return cudaGetLastError();
-  }
-  void* params[] = {const_cast<BlockLoopArgs*>(&args)};
-  return cudaLaunchCooperativeKernel(resident_block_fn(threads), dim3(blocks), dim3(threads), params, 0, 0);
-}
-
-unsigned resident_block_max_blocks(unsigned threads) {
-  if (threads != kBlockLoopWideThreads) threads = kBlockLoopThreads;
-  int device = 0, sms = 0, coop = 0, per_sm = 0;
-  if (cudaGetDevice(&device) != cudaSuccess ||
-      cudaDeviceGetAttribute(&sms, cudaDevAttrMultiProcessorCount, device) != cudaSuccess ||
-      cudaDeviceGetAttribute(&coop, cudaDevAttrCooperativeLaunch, device) != cudaSuccess ||
-      cudaOccupancyMaxActiveBlocksPerMultiprocessor(&per_sm, resident_block_fn(threads), static_cast<int>(threads), 0) !=
-          cudaSuccess) {
-    (void)cudaGetLastError();
-    return 1;
-  }
-  return coop ? static_cast<unsigned>(std::max(1, sms * per_sm)) : 1u;
+cudaError_t launch_resident_block(const BlockLoopArgs& args) {
+  resident_block_kernel<<<1, kBlockLoopThreads>>>(args);
+  return cudaGetLastError();
 }
 
 cudaError_t probe_kernels() {
@@ -517,8 +473,7 @@ cudaError_t probe_kernels() {
     const cudaError_t err = cudaFuncGetAttributes(&attr, reinterpret_cast<const void*>(kernel_fn(static_cast<Kernel>(i))));
     if (err != cudaSuccess) return err;
   }
-  const cudaError_t err = cudaFuncGetAttributes(&attr, resident_block_fn(kBlockLoopThreads));
-  return err != cudaSuccess ? err : cudaFuncGetAttributes(&attr, resident_block_fn(kBlockLoopWideThreads));
+  return cudaFuncGetAttributes(&attr, reinterpret_cast<const void*>(resident_block_kernel));
 }
 
 }  // namespace gdmr::cuda
