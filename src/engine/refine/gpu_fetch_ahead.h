@@ -90,13 +90,7 @@ class GpuFetchAhead {
       return false;
     }
     if (nv > nv_ || nt > nt_) return false;
-    const size_t n3 = 3 * size_t(nt);
-    m.points.resize(nv);  // shrinking: sets the size, keeps the storage
-    m.vert_kind.resize(nv);
-    m.tri_v.resize(n3);
-    m.tri_n.resize(n3);
-    m.tri_seg.resize(n3);
-    m.tri_region.resize(nt);
+    gpu_resize_mesh_arrays(m, nv, nt);  // shrinking: sets the sizes, keeps the storage
     out.points.swap(m.points);
     out.vert_kind.swap(m.vert_kind);
     out.tri_v.swap(m.tri_v);

@@ -173,6 +173,18 @@ inline void gpu_prefault(std::span<const std::pair<char*, size_t>> ranges, unsig
 #endif
 }
 
+// Sets the sizes of the six arrays the fetch writes to `nv` vertices and `nt` triangles (the mesh arrays'
+// allocator leaves new elements of plain types uninitialised; shrinking keeps the storage).
+inline void gpu_resize_mesh_arrays(Mesh& m, uint32_t nv, uint32_t nt) {
+  const size_t n3 = 3 * size_t(nt);
+  m.tri_v.resize(n3);
+  m.tri_n.resize(n3);
+  m.tri_seg.resize(n3);
+  m.points.resize(nv);
+  m.tri_region.resize(nt);
+  m.vert_kind.resize(nv);
+}
+
 // Sizes the fetch's host arrays for `nv` vertices and `nt` triangles: fresh storage for all six, its pages
 // faulted in on `threads` threads. The resizes then only set the sizes: the mesh arrays' allocator leaves the
 // elements uninitialised (core/no_init_allocator.h), since the download overwrites all of them.
@@ -183,17 +195,15 @@ inline void gpu_size_mesh_arrays(Mesh& out, uint32_t nv, uint32_t nt, unsigned t
       gpu_fresh_storage(out.tri_v, n3),   gpu_fresh_storage(out.tri_n, n3),   gpu_fresh_storage(out.tri_seg, n3),
       gpu_fresh_storage(out.points, nv),  gpu_fresh_storage(out.tri_region, nt), gpu_fresh_storage(out.vert_kind, nv)};
   gpu_prefault(ranges, threads, piece, gate);
-  out.tri_v.resize(n3);
-  out.tri_n.resize(n3);
-  out.tri_seg.resize(n3);
-  out.points.resize(nv);
-  out.tri_region.resize(nt);
-  out.vert_kind.resize(nv);
+  gpu_resize_mesh_arrays(out, nv, nt);
 }
 
-// The bytes of those arrays for a mesh of `nv` vertices and `nt` triangles.
+// The bytes of those arrays for a mesh of `nv` vertices and `nt` triangles (their device buffers' element sizes).
 inline uint64_t gpu_mesh_bytes(uint64_t nv, uint64_t nt) {
-  return (sizeof(Vec2) + 4) * nv + (3 * 4 * 3 + 4) * nt;
+  uint64_t total = 0;
+  for (uint32_t b : {GDMR_BUF_POINTS, GDMR_BUF_VERT_KIND, GDMR_BUF_TRI_V, GDMR_BUF_TRI_N, GDMR_BUF_TRI_SEG, GDMR_BUF_TRI_REGION})
+    total += kGpuBuffers[b].bytes * (kGpuBuffers[b].per == GpuPer::kVertex ? nv : nt);
+  return total;
 }
 
 inline uint64_t gpu_transfer_bytes(std::span<const GpuArrayTransfer> arrays) {
