@@ -184,24 +184,21 @@ class CudaBackend final : public GpuBackendFlow<CudaBackend, CudaBackendApi, Pas
       GDMR_CUDA_CHECK(cudaMemset(buf_[GDMR_BUF_WIN_AT].data(), 0, buf_[GDMR_BUF_WIN_AT].size()));
       claims_dirty_ = false;
     }
-    const uint64_t cand_cap = buf_[GDMR_BUF_CANDS].size() / 56;
-    // Grids per slot, bounded by what the slot can hold this batch and by what the GPU runs at once.
-    const unsigned grid[GDMR_NUM_SLOTS] = {grid_for(cap.triangles, 128), grid_for(cap.triangles, 128),
-                                           grid_for(cand_cap, 128),     grid_for(gpu_scan_tiles(cap.triangles), 1),
-                                           grid_for(cap.winners, 128),  grid_for(cap.work, 128)};
     const auto t0 = std::chrono::steady_clock::now();
     if (cap.triangles <= block_loop_max_triangles()) {
       launch_block_loop(n);
     } else {
+      const uint64_t cand_cap = buf_[GDMR_BUF_CANDS].size() / 56;
+      // Grids per slot, bounded by what the slot can hold this batch and by what the GPU runs at once.
+      const unsigned grid[GDMR_NUM_SLOTS] = {grid_for(cap.triangles, 128), grid_for(cap.triangles, 128),
+                                             grid_for(cand_cap, 128),     grid_for(gpu_scan_tiles(cap.triangles), 1),
+                                             grid_for(cap.winners, 128),  grid_for(cap.work, 128)};
       for (uint32_t i = 0; i < n; ++i) {
         PassArgs a = args(0);
         resident_launches(a.p, [&](const ResidentStep& s, const PassParams& q) {
           a.p = q;
-          switch (s.kind) {
-            case ResidentStep::Kind::kPlan: launch_counted(Kernel::kLoopPlan, a, 1, false); break;
-            case ResidentStep::Kind::kScanTiles: launch_counted(Kernel::kScanTiles, a, 1, true); break;
-            case ResidentStep::Kind::kPass: launch_counted(kernel_of(s.pass), a, grid[s.slot], true); break;
-          }
+          const bool pass = s.kind == ResidentStep::Kind::kPass;
+          launch_counted(kernel_of(s), a, pass ? grid[s.slot] : 1, s.kind != ResidentStep::Kind::kPlan);
         });
       }
     }
@@ -218,31 +215,28 @@ class CudaBackend final : public GpuBackendFlow<CudaBackend, CudaBackendApi, Pas
     const char* e = std::getenv("GDMR_CUDA_BLOCK_LOOP_TRIANGLES");
     return e && *e ? std::strtoull(e, nullptr, 10) : uint64_t(8192);
   }
-  // The `n` iterations of a resident batch as one launch (cuda::BlockLoopArgs): the plan of an iteration as
-  // resident_launches gives it, recorded from the first; the epochs advance as the launches' would.
+  // The `n` iterations of a resident batch as one launch (cuda::BlockLoopArgs): the plan of one iteration as
+  // resident_launches gives it; the host's epoch then advances as n iterations of launches would have taken it.
   void launch_block_loop(uint32_t n) {
+    if (n == 0) return;
     cuda::BlockLoopArgs b;
     b.iterations = n;
     b.epoch_base = epoch_;
-    for (uint32_t i = 0; i < n; ++i) {
-      const uint32_t start = epoch_;
-      resident_launches(args(0).p, [&](const ResidentStep& s, const PassParams& q) {
-        if (i > 0) return;
-        if (b.steps == cuda::kBlockLoopMaxSteps) throw std::logic_error("cuda backend: a resident iteration has too many steps for one block");
-        if (b.steps == 0) {
-          b.a = args(0);
-          b.a.p = q;
-          b.a.p.flags &= ~uint32_t(GDMR_PF_SWAP_WORK);
-        }
-        const bool plan = s.kind == ResidentStep::Kind::kPlan;
-        const Kernel k = plan ? Kernel::kLoopPlan : s.kind == ResidentStep::Kind::kScanTiles ? Kernel::kScanTiles : kernel_of(s.pass);
-        // Steps before the iteration's first new epoch (its first plan step) read no epoch.
-        b.step[b.steps++] = {static_cast<uint8_t>(k), static_cast<uint8_t>(plan ? s.plan : s.slot),
-                             static_cast<uint8_t>((q.flags & GDMR_PF_SWAP_WORK) ? 1 : 0),
-                             static_cast<uint8_t>(q.epoch > start ? q.epoch - start : 0)};
-      });
-      if (i == 0) b.epochs = epoch_ - start;
-    }
+    resident_launches(args(0).p, [&](const ResidentStep& s, const PassParams& q) {
+      if (b.steps == cuda::kBlockLoopMaxSteps) throw std::logic_error("cuda backend: a resident iteration has too many steps for one block");
+      if (b.steps == 0) {
+        b.a = args(0);
+        b.a.p = q;
+        b.a.p.flags &= ~uint32_t(GDMR_PF_SWAP_WORK);
+      }
+      const bool plan = s.kind == ResidentStep::Kind::kPlan;
+      // Steps before the iteration's first new epoch (its first plan step) read no epoch.
+      b.step[b.steps++] = {static_cast<uint8_t>(kernel_of(s)), static_cast<uint8_t>(plan ? s.plan : s.slot),
+                           static_cast<uint8_t>((q.flags & GDMR_PF_SWAP_WORK) ? 1 : 0),
+                           static_cast<uint8_t>(q.epoch > b.epoch_base ? q.epoch - b.epoch_base : 0)};
+    });
+    b.epochs = epoch_ - b.epoch_base;
+    epoch_ += (n - 1) * b.epochs;  // the epochs the other n - 1 iterations use on the device
     kernels_in_step_ = "resident_block";
     if (profiler_) profiler_->begin("resident_block");
     const cudaError_t err = cuda::launch_resident_block(b);
@@ -281,6 +275,15 @@ class CudaBackend final : public GpuBackendFlow<CudaBackend, CudaBackendApi, Pas
     for (int k = 0; k < static_cast<int>(Kernel::kCount); ++k)
       if (std::strcmp(cuda::kernel_name(static_cast<Kernel>(k)), pass) == 0) return static_cast<Kernel>(k);
     throw std::logic_error(std::string("cuda backend: no kernel for pass ") + pass);
+  }
+  // The kernel of a step of the resident plan.
+  static Kernel kernel_of(const ResidentStep& s) {
+    switch (s.kind) {
+      case ResidentStep::Kind::kPlan: return Kernel::kLoopPlan;
+      case ResidentStep::Kind::kScanTiles: return Kernel::kScanTiles;
+      case ResidentStep::Kind::kPass: break;
+    }
+    return kernel_of(s.pass);
   }
 
   // Launches a kernel (blocks == 0: one thread per args.p.n item), noting it for error messages and the profile.
